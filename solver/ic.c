@@ -227,6 +227,15 @@ static int position_analysis(dae_data *d, double t0, double *y, char *err, size_
         for (int a = 0; a < 3; a++)
             if (m->bodies[b].exact & (1u << a)) w[s->pos + a] = 1e8;
     }
+    /* The constraint residuals are differences of positions, so round-off limits them to a few
+       ulp of the largest coordinate: a car 8 m down the road in a millimetre deck (x = 8000)
+       cannot get its joints below about 1e-12 mm.  The tolerance is 1e-12 model length units
+       near the origin and that many ulp of the coordinates beyond. */
+    double reach = 1.0;
+    for (int b = 0; b < m->nbodies; b++)
+        if (d->slot[b].pos >= 0)
+            for (int a = 0; a < 3; a++) reach = fmax(reach, fabs(y[d->slot[b].pos + a]));
+    double tol = 1e-12 * reach;
     double worst = 0.0;
     int worst_con = -1;
     for (int it = 0; it < 60; it++) {
@@ -245,7 +254,7 @@ static int position_analysis(dae_data *d, double t0, double *y, char *err, size_
                 const double *q = y + d->slot[b].pos + 3;
                 wn = fmax(wn, fabs(0.5 * (vec3_dot(q + 1, q + 1) + q[0] * q[0] - 1.0)));
             }
-        if (worst < 1e-12 && wn < 1e-14 && it > 0) { rc = 0; goto done; }
+        if (worst < tol && wn < 1e-14 && it > 0) { rc = 0; goto done; }
         t.n = 0;
         for (int k = 0; k < np; k++) {
             if (tpush(&t, k, k, w[k])) goto oom;

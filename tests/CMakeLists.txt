@@ -16,7 +16,11 @@ foreach(script ${ADMRUN_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:admrun> ${CMAKE_SOURCE_DIR}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  if(name MATCHES "long")      # left out of the sanitizer run, as the long deck checks
+    set_tests_properties(cli.${name} PROPERTIES LABELS "cli;long")
+  else()
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  endif()
 endforeach()
 
 # Deck tests: every tests/decks/check_NAME.c is a program that runs admrun on a deck and checks
