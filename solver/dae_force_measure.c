@@ -543,6 +543,20 @@ int dae_applied_reaction(const dae_data *d, const double *y, int g, int jflag, d
     return applied_at_marker(d, y, g, jflag, 0, ft);
 }
 
+int dae_applied_between(const dae_data *d, const double *y, int i, int j, int depth, double ft[6])
+{
+    int na = dae_applied_count(d->m), jf;
+    for (int g = 0; g < na; g++) {
+        int a, b;
+        dae_applied_markers(d->m, g, &a, &b);
+        if (!acts_between(a, b, applied_has_reaction(d->m, g), i, j, &jf)) continue;
+        double r[6];
+        if (applied_at_marker(d, y, g, jf, depth, r)) return 1;
+        for (int c = 0; c < 6; c++) ft[c] += r[c];
+    }
+    return 0;
+}
+
 static double component(const double ft[6], long comp, int rm_given, const measure_marker *rm)
 {
     double v[6];
@@ -585,15 +599,7 @@ int dae_force_measure_call(const dae_data *d, const double *y, const expr_model_
             dae_con_reaction(d, y, ci, jf, -1, r);
             for (int c = 0; c < 6; c++) ft[c] += r[c];
         }
-        int na = dae_applied_count(d->m);
-        for (int g = 0; g < na; g++) {
-            int a, b;
-            dae_applied_markers(d->m, g, &a, &b);
-            if (!acts_between(a, b, applied_has_reaction(d->m, g), i, j, &jf)) continue;
-            double r[6];
-            if (applied_at_marker(d, y, g, jf, depth, r)) return 1;
-            for (int c = 0; c < 6; c++) ft[c] += r[c];
-        }
+        if (dae_applied_between(d, y, i, j, depth, ft)) return 1;
         measure_marker K;
         if (k >= 0) dae_marker_kinematics(d, k, &K);
         static const long comp_of[8] = { 2, 3, 4, 1, 6, 7, 8, 5 };   /* FX FY FZ FM TX TY TZ TM */

@@ -100,6 +100,12 @@ int dae_applied_force(const dae_data *d, const double *y, int g, int depth, forc
  * (the .res force entities).  Returns 0, or nonzero when its expression fails. */
 int dae_applied_reaction(const dae_data *d, const double *y, int g, int jflag, double ft[6]);
 
+/* The sum over the applied elements acting between markers i and j (either way round for
+ * action-reaction elements; j < 0: the action-only elements on i) of the force on i and the
+ * torque about i's origin, ground axes, added to ft.  Returns 0, or nonzero when an element's
+ * expression fails.  FX…TM(i, j) and the FORCE request (solver/request_eval.c) read it. */
+int dae_applied_between(const dae_data *d, const double *y, int i, int j, int depth, double ft[6]);
+
 /* The value of an element-force or FX…TM call (ix: its resolved indices).  Returns 0, or
  * nonzero when it cannot be evaluated (no y, a failed nested expression, bad arguments). */
 int dae_force_measure_call(const dae_data *d, const double *y, const expr_model_call *call,

@@ -142,6 +142,25 @@ static void request_values(request_eval *e, const dae_data *d, const double *y, 
             dae_con_reaction(d, y, d->motion_con[k], jflag, q->rm, ft);
             for (int a = 0; a < 3; a++) { v[1 + a] += ft[a]; v[5 + a] += ft[3 + a]; }
         }
+        /* and the applied elements between I and J (springs, bushings, fields, beams, SFORCEs,
+           VFORCEs…): Adams' FORCE request is the net action-reaction force on I of everything
+           acting between the two markers (without J, the action-only forces on I), as
+           FX…TM(I, J) */
+        double fa[6] = { 0, 0, 0, 0, 0, 0 };
+        if (q->i >= 0 && dae_applied_between(d, y, q->i, q->j, 0, fa)) {
+            memset(fa, 0, sizeof fa);
+            if (!e->failed && e->log)
+                fprintf(e->log, "admrun: warning: REQUEST/%ld: a force between its markers could not be "
+                        "evaluated at time %g; its applied forces written as 0\n", q->id, d->t);
+            e->failed = 1;
+        }
+        if (pr) {
+            double w[6];
+            mat3_tvec(pr->A, fa, w);
+            mat3_tvec(pr->A, fa + 3, w + 3);
+            memcpy(fa, w, sizeof w);
+        }
+        for (int a = 0; a < 3; a++) { v[1 + a] += fa[a]; v[5 + a] += fa[3 + a]; }
         v[0] = vec3_norm(v + 1);
         v[4] = vec3_norm(v + 5);
         break;

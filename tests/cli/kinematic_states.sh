@@ -3,8 +3,9 @@
 # MOTION θ = 2t carries
 #   DIFF/1  y1' = −y1 + DX(20, 1) = −y1 + 0.5 cos 2t      y1 = 0.1 cos 2t + 0.2 sin 2t − 0.1 e^−t
 #   DIFF/2  IMPLICIT y2' + 2 y2 − t = 0                    y2 = t/2 − 1/4 + e^(−2t)/4
-#   SFORCE/3 a torque 10·y1 on the crank, so the MOTION's torque (FORCE request on the revolute)
-#            is m g (L/2) cos θ − 10 y1 (θ̈ = 0)
+#   SFORCE/3 a torque 10·y1 on the crank, so the MOTION's torque (MOTION(1, 0, 8, 0), REQUEST/3)
+#            is m g (L/2) cos θ − 10 y1 (θ̈ = 0), and the FORCE request between the revolute's
+#            markers, which sums the motion and the SFORCE, is m g (L/2) cos θ
 # `--kinematic` (and a command file's SIMULATE/KINEMATIC after a first one, continuing the
 # states) must follow the closed forms at every output; the dynamics of the same deck too.
 #
@@ -34,7 +35,8 @@ for r in rows:
     y2 = t / 2 - 0.25 + 0.25 * math.exp(-2 * t)
     w1 = max(w1, abs(c(r, "2.x") - y1), abs(c(r, "2.z") - (-y1 + 0.5 * math.cos(2 * t))))
     w2 = max(w2, abs(c(r, "2.y") - y2), abs(c(r, "2.r1") - (0.5 - 0.5 * math.exp(-2 * t))))
-    wt = max(wt, abs(c(r, "1.r3") - (3 * 9.80665 * 0.5 * math.cos(2 * t) - 10 * y1)))
+    wt = max(wt, abs(c(r, "3.r3") - (3 * 9.80665 * 0.5 * math.cos(2 * t) - 10 * y1)),
+             abs(c(r, "1.r3") - 3 * 9.80665 * 0.5 * math.cos(2 * t)))
 print("     %d rows to t = %g: |y1 - closed form| %.2g, |y2 - closed form| %.2g, |motion torque - closed form| %.2g N m"
       % (len(rows), rows[-1][0], w1, w2, wt))
 sys.exit(0 if len(rows) == nrows and w1 < tol and w2 < tol and wt < 10 * tol else 1)
