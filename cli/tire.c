@@ -18,6 +18,7 @@
 #include "cli/tire_cli.h"
 #include "parser/teimorbit.h"
 #include "road/road.h"
+#include "tire/file_lookup.h"
 #include "tire/tire_model.h"
 
 #define DEG 0.017453292519943295769 /* pi / 180 */
@@ -197,9 +198,19 @@ int tire_cli_parse_args(int argc, char **argv, int first, int plot, eval_args *a
     return 1;
 }
 
+/* A property file named on the command line is looked for as a deck's STRING would be
+   (tire/file_lookup.h: the current directory, then --path, then $ADMRUN_PATH); when it is
+   nowhere, the name as given, so the reader's own "cannot open" error names it. */
+static const char *find_property_file(const char *name, char *path, size_t n)
+{
+    char why[1024];
+    return file_lookup_find(name, NULL, path, n, why, sizeof why) == 0 ? path : name;
+}
+
 int tire_cli_load(const eval_args *a, loaded_tire *t, diag_list *d)
 {
-    teim_file *f = teim_read_file(a->tir, d);
+    char tir_path[4096], rdf_path[4096];
+    teim_file *f = teim_read_file(find_property_file(a->tir, tir_path, sizeof tir_path), d);
     if (!f) return 0;
     int ok = d->errors == 0 && tire_instance_load(f, d, &t->inst) == 0;
     if (ok) {
@@ -215,7 +226,7 @@ int tire_cli_load(const eval_args *a, loaded_tire *t, diag_list *d)
     t->mu_road = 1.0;
     if (a->rdf) {
         road r;
-        if (road_load_file(a->rdf, d, &r) != 0) {
+        if (road_load_file(find_property_file(a->rdf, rdf_path, sizeof rdf_path), d, &r) != 0) {
             tire_instance_free(&t->inst);
             return 0;
         }

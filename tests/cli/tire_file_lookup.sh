@@ -153,5 +153,22 @@ cp "$rig/rig_flat.rdf" "$work/u2/decks/"
 run_adm "$work/u2/out" "$work/u2/decks/rig.adm"
 fails "STRING/100" $? "STRING/100" "'$work/u2/decks/rig_fiala.tir' exists but cannot be read: it is a folder"
 
+# `admrun tire eval` finds its FILE.tir and --road FILE.rdf the way a deck's STRING does: a bare
+# name through --path gives the same numbers as the full path, a name found nowhere the reader's
+# own "cannot open" error and exit 1.
+mkdir -p "$work/te"
+(cd "$work/te" && "$admrun" tire eval "$rig/rig_fiala.tir" --road "$rig/rig_flat.rdf" \
+   --fz 3000,5000 --alpha 0.05 >direct.csv 2>err1) \
+  && (cd "$work/te" && "$admrun" --path "$rig" tire eval rig_fiala.tir --road rig_flat.rdf \
+        --fz 3000,5000 --alpha 0.05 >found.csv 2>err2) \
+  && cmp -s "$work/te/direct.csv" "$work/te/found.csv" && [ "$(wc -l <"$work/te/found.csv")" -eq 3 ] \
+  && { passed=$((passed + 1)); echo "ok   tire eval: --path finds the .tir and the .rdf (same rows as the full paths)"; } \
+  || { failed=$((failed + 1)); echo "FAIL tire eval through --path"; cat "$work/te/err1" "$work/te/err2" 2>/dev/null | head -4; }
+(cd "$work/te" && "$admrun" tire eval nowhere.tir --fz 3000 >/dev/null 2>err3)
+rc=$?
+[ $rc -eq 1 ] && grep -q "nowhere.tir: error: cannot open" "$work/te/err3" \
+  && { passed=$((passed + 1)); echo "ok   tire eval: a file found nowhere is named, exit 1"; } \
+  || { failed=$((failed + 1)); echo "FAIL tire eval of a missing file (exit $rc)"; head -3 "$work/te/err3"; }
+
 echo "tire_file_lookup: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
