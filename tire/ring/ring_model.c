@@ -1,6 +1,8 @@
 /* The flexible-ring belt: forces on its nodes (see ring_model.h for the model). */
 #include "tire/ring/ring_model.h"
 
+#include "tire/ring/ring_tread.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -157,51 +159,181 @@ static void bend_out_of_plane(const ring_model *m, const double *x, double *f)
     }
 }
 
-/* The blocks of segment i -> i+1 against a flat road. */
-static void tread_segment(const ring_model *m, int i, const ring_road_plane *road,
-                          const double *x, const double *v, double *f, ring_loads *loads)
+ring_road_query ring_road_query_plane(const ring_road_plane *plane)
 {
-    int n = m->n, j = wrap(i + 1, n);
+    ring_road_query q;
+    memset(&q, 0, sizeof q);
+    q.local = ring_road_plane_local;
+    q.ctx = plane;
+    return q;
+}
+
+int ring_road_plane_local(const void *plane, const double q[3], ring_road_local *out)
+{
+    const ring_road_plane *pl = plane;
+    (void)q;
+    for (int d = 0; d < 3; d++) {
+        out->normal[d] = pl->normal[d];
+        out->surface_velocity[d] = 0.0;
+    }
+    out->height = pl->height;
+    out->mu_scale = pl->mu_scale;
+    return 0;
+}
+
+/* Signed distance of p above the local plane l. */
+static inline double plane_gap(const ring_road_local *l, const double *p)
+{
+    return l->normal[0] * p[0] + l->normal[1] * p[1] + l->normal[2] * p[2] - l->height;
+}
+
+/* The road's tangential force r (in t_long, t_lat) on block k of segment i -> i+1 at s along
+ * it, standing w_s along the chord normal e: to the two nodes with the weights of its place,
+ * and its moment about the block base (w_s e x R, in the mid-plane) as a couple on the
+ * segment (forces -+ M / L along e at j and i). */
+static void apply_tangential(int i, int j, double s, double w_s, double lxz, double ex, double ez,
+                             const double t1[3], const double t2[3], const double r[2], double *f,
+                             ring_loads *loads)
+{
+    double rv[3];
+    for (int d = 0; d < 3; d++) rv[d] = r[0] * t1[d] + r[1] * t2[d];
+    double couple = w_s * (ez * rv[0] - ex * rv[2]) / lxz;
+    for (int d = 0; d < 3; d++) {
+        f[3 * i + d] += (1.0 - s) * rv[d];
+        f[3 * j + d] += s * rv[d];
+        if (loads) loads->road_force[d] += rv[d];
+    }
+    f[3 * i] += couple * ex;
+    f[3 * i + 2] += couple * ez;
+    f[3 * j] -= couple * ex;
+    f[3 * j + 2] -= couple * ez;
+}
+
+/* The friction of one block in contact (ring_tread.c does the block itself): its tangent
+ * basis on the local road, the velocity of its undeflected tip relative to the road. */
+static void block_friction(const ring_model *m, const ring_road_query *road, ring_tread *tread,
+                           int trial, int i, int j, int k, double s, double w_s, double lxz,
+                           double ex, double ez, const double tip[3], const double edot[3],
+                           const ring_road_local *l, double fn, const double *v, double *f,
+                           ring_loads *loads)
+{
+    const double *nr = l->normal;
+    /* t_long: the wheel's x axis in the tangent plane; t_lat = normal x t_long */
+    double t1[3] = {1.0 - nr[0] * nr[0], -nr[0] * nr[1], -nr[0] * nr[2]};
+    double t1n = sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
+    if (!(t1n > 1e-9)) return; /* a road standing across the wheel's travel: no basis */
+    for (int d = 0; d < 3; d++) t1[d] /= t1n;
+    double t2[3] = {nr[1] * t1[2] - nr[2] * t1[1], nr[2] * t1[0] - nr[0] * t1[2],
+                    nr[0] * t1[1] - nr[1] * t1[0]};
+    const double *go = road->ground_omega;
+    double rel[3], vg[3] = {road->ground_velocity[0] + go[1] * tip[2] - go[2] * tip[1],
+                            road->ground_velocity[1] + go[2] * tip[0] - go[0] * tip[2],
+                            road->ground_velocity[2] + go[0] * tip[1] - go[1] * tip[0]};
+    for (int d = 0; d < 3; d++) {
+        double vt = v ? (1.0 - s) * v[3 * i + d] + s * v[3 * j + d] + w_s * edot[d] : 0.0;
+        rel[d] = vt - vg[d] - l->surface_velocity[d];
+    }
+    double b[2] = {t1[0] * rel[0] + t1[1] * rel[1] + t1[2] * rel[2],
+                   t2[0] * rel[0] + t2[1] * rel[1] + t2[2] * rel[2]};
+    double r[2];
+    int sliding = ring_tread_block(tread, m, i * m->n_blocks + k, fn, b, l->mu_scale, trial, r);
+    if (loads) loads->blocks_sliding += sliding;
+    apply_tangential(i, j, s, w_s, lxz, ex, ez, t1, t2, r, f, loads);
+}
+
+/* The blocks of segment i -> i+1 against the road.  The normal forces are summed per road
+ * normal and applied when the normal changes (once per segment on a plane: the arithmetic of
+ * a single plane, bit for bit). */
+static void tread_segment(const ring_model *m, int i, const ring_road_query *road,
+                          ring_tread *tread, int trial, const double *x, const double *v,
+                          double *f, ring_loads *loads)
+{
+    int n = m->n, j = wrap(i + 1, n), nb = m->n_blocks;
+    int with_friction = tread != NULL;
     const double *pi = x + 3 * i, *pj = x + 3 * j;
-    const double *nr = road->normal;
-    double gi = nr[0] * pi[0] + nr[1] * pi[1] + nr[2] * pi[2] - road->height;
-    double gj = nr[0] * pj[0] + nr[1] * pj[1] + nr[2] * pj[2] - road->height;
-    /* far from the road: a block tip is at most h_tread + the arc's rise below the chord */
-    if (gi > m->h_tread + m->chord0 && gj > m->h_tread + m->chord0) return;
+    ring_road_local li, lj;
+    double gi = road->local(road->ctx, pi, &li) == 0 ? plane_gap(&li, pi) : INFINITY;
+    double gj = road->local(road->ctx, pj, &lj) == 0 ? plane_gap(&lj, pj) : INFINITY;
     double c[3] = {pj[0] - pi[0], pj[1] - pi[1], pj[2] - pi[2]};
     double lxz = sqrt(c[0] * c[0] + c[2] * c[2]);
-    if (!(lxz > 0)) return;
+    /* far from the road: a block tip is at most h_tread + the arc's rise below the chord */
+    if ((gi > m->h_tread + m->chord0 && gj > m->h_tread + m->chord0) || !(lxz > 0)) {
+        if (with_friction && trial)
+            for (int k = 0; k < nb; k++) ring_tread_block_free(tread, m, i * nb + k);
+        return;
+    }
     double ex = -c[2] / lxz, ez = c[0] / lxz; /* outward normal of the chord, mid-plane */
     /* rise of the arc over the chord at s: phi_mean L s (1 - s) / 2 (a circle's sagitta) */
     double rise = 0.25 * (turning_angle(x, n, i) + turning_angle(x, n, j)) * lxz;
-    double en = nr[0] * ex + nr[2] * ez;
-    double cn = nr[0] * c[0] + nr[1] * c[1] + nr[2] * c[2];
-    double vin = 0.0, vjn = 0.0;
-    if (v) {
-        vin = nr[0] * v[3 * i] + nr[1] * v[3 * i + 1] + nr[2] * v[3 * i + 2];
-        vjn = nr[0] * v[3 * j] + nr[1] * v[3 * j + 1] + nr[2] * v[3 * j + 2];
+    double edot[3] = {0.0, 0.0, 0.0};
+    if (v && with_friction) {
+        /* e = (-c_z, 0, c_x) / lxz turns with the chord */
+        double cdx = v[3 * j] - v[3 * i], cdz = v[3 * j + 2] - v[3 * i + 2];
+        double along = (c[0] * cdx + c[2] * cdz) / (lxz * lxz);
+        edot[0] = -cdz / lxz - ex * along;
+        edot[2] = cdx / lxz - ez * along;
     }
+    ring_road_local l, acc_l;
+    int have_acc = 0;
     double fi = 0.0, fj = 0.0;
-    for (int k = 0; k < m->n_blocks; k++) {
-        double s = m->blk_s[k];
-        double gap = gi + s * cn + (rise * s * (1.0 - s) + m->h_tread) * en;
-        if (gap >= 0.0) continue;
-        double rate = (1.0 - s) * vin + s * vjn; /* d(gap)/dt; compression rate is -rate */
-        double fn = m->k_blk_n * -gap + m->c_blk_n * -rate;
-        if (fn <= 0.0) continue;
+    for (int k = 0; k < nb; k++) {
+        double s = m->blk_s[k], w_s = rise * s * (1.0 - s) + m->h_tread;
+        double tip[3] = {pi[0] + s * c[0] + w_s * ex, pi[1] + s * c[1], pi[2] + s * c[2] + w_s * ez};
+        if (road->local(road->ctx, tip, &l) != 0) {
+            if (with_friction && trial) ring_tread_block_free(tread, m, i * nb + k);
+            continue;
+        }
+        const double *nr = l.normal;
+        if (have_acc && memcmp(nr, acc_l.normal, sizeof acc_l.normal) != 0) {
+            for (int d = 0; d < 3; d++) {
+                f[3 * i + d] += fi * acc_l.normal[d];
+                f[3 * j + d] += fj * acc_l.normal[d];
+                if (loads) loads->road_force[d] += (fi + fj) * acc_l.normal[d];
+            }
+            fi = fj = 0.0;
+        }
+        acc_l = l;
+        have_acc = 1;
+        double gk = nr[0] * pi[0] + nr[1] * pi[1] + nr[2] * pi[2] - l.height;
+        double en = nr[0] * ex + nr[2] * ez;
+        double cn = nr[0] * c[0] + nr[1] * c[1] + nr[2] * c[2];
+        double gap = gk + s * cn + (rise * s * (1.0 - s) + m->h_tread) * en;
+        double fn = 0.0;
+        if (gap < 0.0) {
+            double vin = 0.0, vjn = 0.0;
+            if (v) {
+                vin = nr[0] * v[3 * i] + nr[1] * v[3 * i + 1] + nr[2] * v[3 * i + 2];
+                vjn = nr[0] * v[3 * j] + nr[1] * v[3 * j + 1] + nr[2] * v[3 * j + 2];
+            }
+            double rate = (1.0 - s) * vin + s * vjn; /* d(gap)/dt; compression rate is -rate */
+            /* the damper's share is limited to the spring's, so the force starts from 0 at
+             * touch-down (a plain spring-damper would jump by c times the approach speed:
+             * a discontinuity the integrator's Newton iterations cycle on at speed) */
+            double elastic = m->k_blk_n * -gap, damper = m->c_blk_n * -rate;
+            fn = elastic + fmax(-elastic, fmin(elastic, damper));
+        }
+        if (!(fn > 0.0)) {
+            if (with_friction && trial) ring_tread_block_free(tread, m, i * nb + k);
+            continue;
+        }
         fi += (1.0 - s) * fn;
         fj += s * fn;
         if (loads) loads->blocks_in_contact++;
+        if (with_friction)
+            block_friction(m, road, tread, trial, i, j, k, s, w_s, lxz, ex, ez, tip, edot, &l, fn,
+                           v, f, loads);
     }
+    if (!have_acc) return;
     for (int d = 0; d < 3; d++) {
-        f[3 * i + d] += fi * nr[d];
-        f[3 * j + d] += fj * nr[d];
-        if (loads) loads->road_force[d] += (fi + fj) * nr[d];
+        f[3 * i + d] += fi * acc_l.normal[d];
+        f[3 * j + d] += fj * acc_l.normal[d];
+        if (loads) loads->road_force[d] += (fi + fj) * acc_l.normal[d];
     }
 }
 
-void ring_belt_forces(const ring_model *m, const ring_rim *rim, const ring_road_plane *road,
-                      const double *x, const double *v, double *f, ring_loads *loads)
+void ring_belt_forces_road(const ring_model *m, const ring_rim *rim, const ring_road_query *road,
+                           ring_tread *tread, int trial, const double *x, const double *v,
+                           double *f, ring_loads *loads)
 {
     int n = m->n;
     memset(f, 0, (size_t)(3 * n) * sizeof *f);
@@ -214,7 +346,20 @@ void ring_belt_forces(const ring_model *m, const ring_rim *rim, const ring_road_
     }
     bend_out_of_plane(m, x, f);
     if (road)
-        for (int i = 0; i < n; i++) tread_segment(m, i, road, x, v, f, loads);
+        for (int i = 0; i < n; i++) tread_segment(m, i, road, tread, trial, x, v, f, loads);
+    else if (tread && trial)
+        for (int b = 0; b < tread->blocks; b++) ring_tread_block_free(tread, m, b);
+}
+
+void ring_belt_forces(const ring_model *m, const ring_rim *rim, const ring_road_plane *road,
+                      const double *x, const double *v, double *f, ring_loads *loads)
+{
+    if (!road) {
+        ring_belt_forces_road(m, rim, NULL, NULL, 0, x, v, f, loads);
+        return;
+    }
+    ring_road_query q = ring_road_query_plane(road);
+    ring_belt_forces_road(m, rim, &q, NULL, 0, x, v, f, loads);
 }
 
 /* Linear interpolation in a table of three rising abscissae, constant outside. */
@@ -227,14 +372,20 @@ static double interp3(const double *xs, const double *ys, double x)
     return ys[k] + t * (ys[k + 1] - ys[k]);
 }
 
+/* 3 t^2 - 2 t^3 on [0, 1]: 0 and 1 at the ends with zero slope there. */
+static double smoothstep(double t)
+{
+    return t * t * (3.0 - 2.0 * t);
+}
+
 double ring_friction_mu(const ring_friction *fr, double p, double vs)
 {
     double adh = interp3(fr->pressure, fr->adhesion, p);
     double sli = interp3(fr->pressure, fr->sliding, p);
     double blo = interp3(fr->pressure, fr->blocking, p);
     vs = fabs(vs);
-    if (vs <= fr->v_sliding) return adh + (sli - adh) * vs / fr->v_sliding;
+    if (vs <= fr->v_sliding) return adh + (sli - adh) * smoothstep(vs / fr->v_sliding);
     if (vs >= fr->v_blocking) return blo;
     double t = log(vs / fr->v_sliding) / log(fr->v_blocking / fr->v_sliding);
-    return sli + (blo - sli) * t;
+    return sli + (blo - sli) * smoothstep(t);
 }

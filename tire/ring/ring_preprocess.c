@@ -251,6 +251,7 @@ static void setup_fixed(const ring_file_data *p, ring_model *m)
     m->k_blk_n = e * m->blk_area / m->h_tread;
     m->k_blk_t = e / 3.0 * m->blk_area / m->h_tread;
     m->c_blk_n = p->damping_tread * m->k_blk_n;
+    m->c_blk_t = p->damping_tread * m->k_blk_t;
     for (int i = 0; i < RING_NPRESSURE; i++) {
         m->friction.pressure[i] = p->ground_pressure[i];
         m->friction.adhesion[i] = p->mu_adhesion[i];
@@ -287,6 +288,7 @@ static void apply_operating_conditions(const ring_file_data *p, ring_model *m)
     m->k_blk_n *= m->h_tread / h_op;
     m->k_blk_t *= m->h_tread / h_op;
     m->c_blk_n = p->damping_tread * m->k_blk_n;
+    m->c_blk_t = p->damping_tread * m->k_blk_t;
     m->h_tread = h_op;
     m->r_free = m->r_belt + h_op;
     /* Another inflation pressure than measured: the membrane tension follows the pressure
