@@ -170,7 +170,7 @@ static void combined_weighting(const mf52_params *p, const mf52_point *pt, mf52_
  *   Fx/Fx0 = |kc| mu_y,max / sqrt(kc^2 mu_y,max^2 + a*^2 mu_x,act^2)
  *   Fy/Fy0 = |a*| mu_x,max / sqrt(kc^2 mu_y,act^2 + a*^2 mu_x,max^2)
  * At kc = a* = 0 (or a degenerate zero denominator) the pure forces are kept. */
-static void combined_ellipse(const mf52_point *pt, mf52_outputs *o)
+void mf52_combined_ellipse(const mf52_point *pt, mf52_outputs *o)
 {
     double kc = pt->kappa + o->SHx + (o->Kxk != 0.0 ? o->SVx / o->Kxk : 0.0);
     double ac = pt->alpha + o->SHy + (o->Kya != 0.0 ? o->SVy / o->Kya : 0.0);
@@ -192,8 +192,8 @@ static void combined_ellipse(const mf52_point *pt, mf52_outputs *o)
  * F'y: PAC2002 Fy - SVyk (= Gyk Fy0) with camber, as TNO's MF 5.2 and MFeval (the seed's subscript
  * "gamma = 0" on F'y is read as MF 6's Fy0(gamma=0), which is not MF 5.2); PAC-TIME
  * Gyk (Fy0 - SVy)|gamma=0, so that at kappa = 0 it reduces to PAC-TIME's own Mz0 (eq. 44). */
-static void aligning_combined(const mf52_params *p, const mf52_point *pt, mf52_outputs *o,
-                              double fy_trail, double cos_alpha)
+void mf52_aligning_combined(const mf52_params *p, const mf52_point *pt, mf52_outputs *o,
+                            double fy_trail, double cos_alpha)
 {
     double ratio = o->Kya != 0.0 ? o->Kxk / o->Kya : 0.0;
     double k2 = ratio * ratio * pt->kappa * pt->kappa;
@@ -213,7 +213,7 @@ static void aligning_combined(const mf52_params *p, const mf52_point *pt, mf52_o
 /* Overturning moment, eq. 88: Mx = R0 Fz (QSX1 LVMX - QSX2 gamma + QSX3 Fy/Fz0) LMX.  The TNO
  * terms QSX4-QSX14 (tire-models.md §3.6) are added: they default to 0, so a PAC2002 file gives
  * eq. 88 exactly, while a file that carries them is not silently cut short. */
-static double overturning(const mf52_params *p, const mf52_point *pt, double Fy)
+double mf52_overturning(const mf52_params *p, const mf52_point *pt, double Fy)
 {
     double Fz = pt->Fz, g = pt->gamma, fz_n = Fz / pt->Fz0, fy_n = Fy / pt->Fz0;
     double inner = P(QSX1) * P(LVMX) - P(QSX2) * g + P(QSX3) * fy_n;
@@ -231,8 +231,8 @@ static double overturning(const mf52_params *p, const mf52_point *pt, double Fy)
  * reversed when rolling backwards.  eq. 90 (FITTYP 5 with QSY1 = QSY2 = 0):
  * My = R0 (SVx + Kx SHx), the moment of the Fx the MF gives at kappa = 0 (negative for a rolling
  * resistance), scaled by LMY like eq. 89. */
-static double rolling_resistance(const mf52_params *p, const mf52_point *pt, const mf52_outputs *o,
-                                 double Fx, double Vcx)
+double mf52_rolling_resistance(const mf52_params *p, const mf52_point *pt, const mf52_outputs *o,
+                               double Fx, double Vcx)
 {
     if (p->old_rolling_resistance) return pt->R0 * (o->SVx + o->Kxk * o->SHx) * P(LMY) * sgn(Vcx);
     double v = P(LONGVL) > 0.0 ? Vcx / P(LONGVL) : 0.0;
@@ -297,8 +297,8 @@ static void steady_mf52(const mf52_params *p, const mf52_point *pt, double Vcx, 
 
     if (mode >= 4) {
         if (p->combined_weighting) combined_weighting(p, pt, o);
-        else combined_ellipse(pt, o);
-        aligning_combined(p, pt, o, fy_trail, cos_alpha);
+        else mf52_combined_ellipse(pt, o);
+        mf52_aligning_combined(p, pt, o, fy_trail, cos_alpha);
     } else {
         o->Fx = o->Fx0;
         o->Fy = o->Fy0;
@@ -307,8 +307,8 @@ static void steady_mf52(const mf52_params *p, const mf52_point *pt, double Vcx, 
         o->Mzr = mzr0;
         o->Mz = o->Mz0;
     }
-    o->Mx = overturning(p, pt, o->Fy);
-    o->My = rolling_resistance(p, pt, o, o->Fx, Vcx);
+    o->Mx = mf52_overturning(p, pt, o->Fy);
+    o->My = mf52_rolling_resistance(p, pt, o, o->Fx, Vcx);
 }
 
 void mf52_steady(const mf52_params *p, const mf52_inputs *in, mf52_outputs *o)
@@ -360,7 +360,9 @@ void mf52_steady(const mf52_params *p, const mf52_inputs *in, mf52_outputs *o)
     else
         mf52_zeta_none(&zeta);
 
-    if (p->mf6) {
+    if (p->pacmc) {
+        pacmc_forces(p, &pt, in->Vcx, mode, o);
+    } else if (p->mf6) {
         mf61_forces(p, &pt, in->Vcx, mode, o);
     } else {
         steady_mf52(p, &pt, in->Vcx, mode, o);

@@ -48,4 +48,27 @@ double mf61_pressure_increment(const mf52_params *p, double pressure);
 void mf61_forces(const mf52_params *p, const mf52_point *pt, double Vcx, int mode,
                  mf52_outputs *out);
 
+/* Pieces of the MF 5.2 and 6.1 equations that PAC MC (tire/pacmc_forces.c) shares, called
+ * rather than copied:
+ *  - mf52_combined_ellipse: MSC's friction-ellipse combined slip (Fx, Fy, Gxa, Gyk from the pure
+ *    forces and shifts in out);
+ *  - mf61_combined_weighting: the cosine weighting functions with the camber terms RBX3, RBY4
+ *    (4.E50-67; needs out->Fx0, Fy0, muy);
+ *  - mf52_aligning_combined: Mz = -t(alpha_t,eq) Gyk fy_trail + Mzr(alpha_r,eq) + s Fx (eq. 80-87;
+ *    needs the aligning coefficients, SHt and SHf in out);
+ *  - mf52_overturning: Mx (eq. 88 with the TNO terms, which default to 0);
+ *  - mf52_rolling_resistance: My (eq. 89, opposing the rolling). */
+void mf52_combined_ellipse(const mf52_point *pt, mf52_outputs *out);
+void mf61_combined_weighting(const mf52_params *p, const mf52_point *pt, mf52_outputs *out);
+void mf52_aligning_combined(const mf52_params *p, const mf52_point *pt, mf52_outputs *out,
+                            double fy_trail, double cos_alpha);
+double mf52_overturning(const mf52_params *p, const mf52_point *pt, double Fy);
+double mf52_rolling_resistance(const mf52_params *p, const mf52_point *pt, const mf52_outputs *o,
+                               double Fx, double Vcx);
+
+/* PAC MC (p->pacmc): every force and moment at the point, before the masks, load scaling and
+ * mirroring of mf52_steady.  See tire/pacmc_forces.c. */
+void pacmc_forces(const mf52_params *p, const mf52_point *pt, double Vcx, int mode,
+                  mf52_outputs *out);
+
 #endif

@@ -42,8 +42,31 @@ static const mf52_param_id combined_params[] = {
     MF52_RBY2, MF52_RBY3, MF52_RCY1, MF52_REY1, MF52_REY2, MF52_RHY1, MF52_RHY2,
     MF52_RVY1, MF52_RVY2, MF52_RVY3, MF52_RVY4, MF52_RVY5, MF52_RVY6};
 
-/* Keys only MF-Tyre 6.x equations read (the table's tail from INFLPRES on). */
-static int mf6_only(mf52_param_id id) { return id >= MF52_INFLPRES; }
+/* Keys only MF-Tyre 6.x equations read (the table's tail from INFLPRES to PFZ1). */
+static int mf6_only(mf52_param_id id) { return id >= MF52_INFLPRES && id < MF52_PCY2; }
+
+/* Keys only PAC MC reads (the table's last entries, from PCY2 on). */
+static int pacmc_only(mf52_param_id id) { return id >= MF52_PCY2; }
+
+/* Which keys a PAC MC file's equations (tire/pacmc_forces.c) read: its own, the MF 6.x camber
+ * terms it shares (PKY4-7, PEY5, RBX3, RBY4, QDZ10, QDZ11), and the MF 5.2 keys except those
+ * its equations replace (SHx comes from the rolling resistance, SHy is PHY1 alone, no SVy, no
+ * QBZ10 in Br, no speed terms in the vertical model). */
+static int pacmc_used(mf52_param_id id)
+{
+    if (pacmc_only(id)) return 1;
+    switch (id) {
+    case MF52_PKY4: case MF52_PKY5: case MF52_PKY6: case MF52_PKY7: case MF52_PEY5:
+    case MF52_RBX3: case MF52_RBY4: case MF52_QDZ10: case MF52_QDZ11:
+        return 1;
+    case MF52_PHX1: case MF52_PHX2: case MF52_LHX: case MF52_PHY2: case MF52_PHY3:
+    case MF52_PVY1: case MF52_PVY2: case MF52_PVY3: case MF52_PVY4: case MF52_LVY:
+    case MF52_QBZ10: case MF52_QV1: case MF52_QV2:
+        return 0;
+    default:
+        return !mf6_only(id);
+    }
+}
 
 /* PAC2002 / MF 5.x names an MF 6.x file has no use for: its camber enters through PKY6-7,
  * LKYC, LKZC (no PHY3, LGA*, LKC) and its vertical keys are spelt Q_V1, Q_FZ2, Q_FCX, ...
@@ -62,6 +85,8 @@ static int mf5_only(mf52_param_id id)
 
 int mf52_param_used(const mf52_params *p, mf52_param_id id)
 {
+    if (p->pacmc) return pacmc_used(id);
+    if (pacmc_only(id)) return 0;
     if (mf6_only(id)) return p->mf6;
     if (p->mf6 && mf5_only(id)) return 0;
     if (id == MF52_PKY4 || id == MF52_PKY5 || id == MF52_PKY6)
@@ -88,6 +113,7 @@ const char *mf52_format_name(mf52_format f)
     case MF52_FORMAT_USER_MF5: return "USER (MF-Tyre 5.x)";
     case MF52_FORMAT_PACTIME: return "PAC-TIME";
     case MF52_FORMAT_USER_MF6: return "USER (MF-Tyre 6.x)";
+    case MF52_FORMAT_PACMC: return "PAC_MC";
     }
     return "?";
 }
@@ -163,6 +189,10 @@ static int read_format(const teim_file *f, mf52_params *p, diag_list *d)
         p->format = MF52_FORMAT_MF05;
     } else if (teim_name_eq(text, "PAC-TIME")) {
         p->format = MF52_FORMAT_PACTIME;
+    } else if (teim_name_eq(text, "PAC_MC") || teim_name_eq(text, "PAC-MC")) {
+        p->format = MF52_FORMAT_PACMC; /* the FITTYP of MF-MCTyre files is not checked */
+        p->pacmc = 1;
+        return 1;
     } else if (teim_name_eq(text, "USER")) {
         int mf5 = p->fittyp == 5 || p->fittyp == 6 || p->fittyp == 21;
         int mf6 = p->fittyp == 61 || p->fittyp == 62;
@@ -414,7 +444,7 @@ int mf52_load_teim(const teim_file *f, mf52_params *p, diag_list *d)
                      p->v[MF52_PKY4]);
     }
     p->old_rolling_resistance =
-        p->fittyp == 5 && p->v[MF52_QSY1] == 0.0 && p->v[MF52_QSY2] == 0.0;
+        !p->pacmc && p->fittyp == 5 && p->v[MF52_QSY1] == 0.0 && p->v[MF52_QSY2] == 0.0;
     apply_tyreside(p);
     return 0;
 }

@@ -249,7 +249,13 @@
     /* QSY7 = 1 when absent: My then grows with Fz as MF 5.2's law does */          \
     X(QSY7, "ROLLING_COEFFICIENTS", 1.0, NULL)                                      \
     X(QSY8, "ROLLING_COEFFICIENTS", 0.0, NULL)                                      \
-    X(PFZ1, "VERTICAL", 0.0, NULL)
+    X(PFZ1, "VERTICAL", 0.0, NULL)                                                  \
+    /* PAC MC (motorcycle, tire/pacmc_forces.c) only: the camber shape factor, the lateral \
+       relaxation length's load, and the scaling factors of the camber Magic Formula */ \
+    X(PCY2, "LATERAL_COEFFICIENTS", 0.0, NULL)                                      \
+    X(PTY3, "LATERAL_COEFFICIENTS", 0.0, NULL)                                      \
+    X(LCC, "SCALING_COEFFICIENTS", 1.0, NULL)                                       \
+    X(LEC, "SCALING_COEFFICIENTS", 1.0, NULL)
 
 #define MF52_ENUM_ENTRY_(name, block, def, dims) MF52_##name,
 typedef enum mf52_param_id { MF52_PARAMETER_TABLE(MF52_ENUM_ENTRY_) MF52_NPARAMS } mf52_param_id;
@@ -260,7 +266,8 @@ typedef enum mf52_format {
     MF52_FORMAT_MF05,      /* 'MF_05' (MF-Tyre 5.0 files, e.g. the FEDA fits) */
     MF52_FORMAT_USER_MF5,  /* 'USER' with FITTYP 5, 6 or 21 (TNO MF-Tyre 5.x export) */
     MF52_FORMAT_PACTIME,   /* 'PAC-TIME' */
-    MF52_FORMAT_USER_MF6   /* 'USER' with FITTYP 61 or 62 (TNO MF-Tyre 6.1 / 6.2 export) */
+    MF52_FORMAT_USER_MF6,  /* 'USER' with FITTYP 61 or 62 (TNO MF-Tyre 6.1 / 6.2 export) */
+    MF52_FORMAT_PACMC      /* 'PAC_MC' / 'PAC-MC' (motorcycle, tire/pacmc.c) */
 } mf52_format;
 
 typedef enum mf52_tyreside {
@@ -287,6 +294,8 @@ typedef struct mf52_params {
     int use_mode_defaulted;      /* 1: the file has no USE_MODE (4 assumed) */
     int mf6;                     /* 1: MF-Tyre 6.1 / 6.2 file (FITTYP 61, 62): mf52_steady runs
                                     the 6.1 equations of tire/mf61_forces.c */
+    int pacmc;                   /* 1: PAC MC (motorcycle) file: mf52_steady runs the equations
+                                    of tire/pacmc_forces.c */
     double dpi;                  /* MF 6.x (INFLPRES - NOMPRES)/NOMPRES, INFLPRES limited to
                                     [PRESMIN, PRESMAX]; 0 for every other file */
     char source[512];            /* the file name, for messages */

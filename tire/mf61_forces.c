@@ -148,7 +148,7 @@ static double residual_at(const mf52_outputs *o, double x, double cos_alpha)
 }
 
 /* Combined slip, 4.E50-4.E67 (with the 6.x camber terms RBX3, RBY4). */
-static void combined_weighting(const mf52_params *p, const mf52_point *pt, mf52_outputs *o)
+void mf61_combined_weighting(const mf52_params *p, const mf52_point *pt, mf52_outputs *o)
 {
     double dfz = pt->dfz, a = pt->alpha, k = pt->kappa, g = pt->gamma;
     double Bxa = (P(RBX1) + P(RBX3) * g * g) * cos_atan(P(RBX2) * k) * P(LXAL);     /* 4.E54 */
@@ -237,7 +237,7 @@ void mf61_forces(const mf52_params *p, const mf52_point *pt, double Vcx, int mod
     double mzr0 = residual_at(o, pt->alpha + o->SHf, cos_alpha);
     o->Mz0 = -t0 * flat.Fy0 + mzr0;                                                 /* 4.E31-32 */
     if (mode >= 4) {
-        combined_weighting(p, pt, o);
+        mf61_combined_weighting(p, pt, o);
         aligning_combined(p, pt, o, flat.Fy0, cos_alpha);
     } else {
         o->Fx = o->Fx0;

@@ -12,6 +12,7 @@ extern const tire_model_ops tire_model_uatire;
 extern const tire_model_ops tire_model_pac89;
 extern const tire_model_ops tire_model_pac94;
 extern const tire_model_ops tire_model_521;
+extern const tire_model_ops tire_model_pacmc;
 
 static const tire_model_ops *const known_models[] = {
     &tire_model_fiala,
@@ -21,6 +22,7 @@ static const tire_model_ops *const known_models[] = {
     &tire_model_pac89,
     &tire_model_pac94,
     &tire_model_521,
+    &tire_model_pacmc,
     NULL,
 };
 
