@@ -341,7 +341,7 @@ static int evaluate(const pacmc_model *m, const tire_input *in, int use_mode, co
     c[CH_MZR] = y->Mzr * mirror;
     c[CH_KXK] = y->Kxk;
     c[CH_KYA] = y->Kya;
-    c[CH_KYG] = y->Kyg * mirror; /* the camber stiffness of the vehicle's frame */
+    c[CH_KYG] = y->Kyg; /* a stiffness: the same under the mirror, like kya */
     c[CH_GYK] = y->Gyk;
     c[CH_FX0] = y->Fx0;
     c[CH_FY0] = y->Fy0 * mirror;
