@@ -42,7 +42,8 @@ expect() {
 seed=tests/data/tires/seed/pacmc_example.tir
 
 # 1. the example, and the camber thrust by the seed's formula
-if run example 0 tire eval "$seed" --fz 1475,2200 --alpha 0 --gamma 0,45d; then
+if run example 0 tire eval "$seed" --fz 1475,2200 --alpha 0 --gamma 0,45d,70d,1.0996; then
+  cp "$work/out" "$work/rows"
   # awk, not python: the check runs in milliseconds on a loaded machine
   if awk -F, '
     function atan(x) { return atan2(x, 1) }
@@ -50,6 +51,7 @@ if run example 0 tire eval "$seed" --fz 1475,2200 --alpha 0 --gamma 0,45d; then
     {
       FZ0 = 1475; R0 = 0.322; CZ = 2e5
       fz = $col["fz"]; g = $col["gamma"]; dfz = (fz - FZ0) / FZ0
+      if (g > 0.8) next  # the rows beyond 45 degrees: part 2
       Dy = 1.3898 * exp(-0.0044718 * dfz) * (1 - 0.21428 * g * g) * fz
       Kg = (-0.91343 + 0.2907 * dfz) * fz
       Bg = Kg / (0.66464 * Dy)
@@ -66,13 +68,13 @@ if run example 0 tire eval "$seed" --fz 1475,2200 --alpha 0 --gamma 0,45d; then
   else bad "example: forces differ from the seed's formula"; fi
 fi
 
-# 2. beyond CAMMAX (1.0996 rad): evaluated at CAMMAX, clamped bit 4
-if run clamp 0 tire eval "$seed" --fz 1000 --gamma 70d,1.0996; then
-  if awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
-    { c[NR] = $col["clamped"]; fy[NR] = $col["fy"]; mz[NR] = $col["mz"] }
-    END { exit !(c[2] == 4 && c[3] == 0 && fy[2] == fy[3] && mz[2] == mz[3]) }' "$work/out"
-  then ok "70 deg is evaluated at CAMMAX and flagged"; else bad "70 deg: not clamped to CAMMAX"; fi
-fi
+# 2. beyond CAMMAX (1.0996 rad): evaluated at CAMMAX, clamped bit 4 (the rows of part 1)
+if [ -f "$work/rows" ] && awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    $col["gamma"] > 1.2 { c70[$col["fz"]] = $col["clamped"]; fy70[$col["fz"]] = $col["fy"]; mz70[$col["fz"]] = $col["mz"] }
+    $col["gamma"] > 1.09 && $col["gamma"] < 1.1 { c[$col["fz"]] = $col["clamped"]; fy[$col["fz"]] = $col["fy"]; mz[$col["fz"]] = $col["mz"] }
+    END { for (f in c) { n++; if (!(c70[f] == 4 && c[f] == 0 && fy70[f] == fy[f] && mz70[f] == mz[f])) bad = 1 }
+          exit bad || n != 2 }' "$work/rows"
+then ok "70 deg is evaluated at CAMMAX and flagged"; else bad "70 deg: not clamped to CAMMAX"; fi
 
 # 3. bad input
 sed '/^PCY2 /d' "$seed" >"$work/no_pcy2.tir"
