@@ -34,6 +34,10 @@
  * at every evaluation; tire/sti_scaling.c binds them at set-up, sti_evaluate passes their values
  * (tire_input.scale_*), and the Jacobian pattern gives the tire's rows the VARIABLEs' columns.
  *
+ * User ARRAY (seed, 521-Tire "Normal Force"): an ARRAY named `<tire>_user_array` whose values
+ * are 5215, spline_id gives the tire its vertical deflection -> load curve from SPLINE/spline_id
+ * (tire/sti_user_array.c), resolved in sti_create.
+ *
  * Everything text-related (lookups, files) happens in sti_create; the evaluation functions are
  * allocation- and string-free. */
 #ifndef ADMRUN_TIRE_STI_H
@@ -91,6 +95,8 @@ typedef struct sti_tire {
     int nscale;
     int scale_var[STI_MAX_SCALING];
     int scale_index[STI_MAX_SCALING];
+    /* the dataset SPLINE that gives the vertical load curve (tire/sti_user_array.c), 0: none */
+    long load_spline_id;
 } sti_tire;
 
 struct sti_eval_cache;
@@ -158,6 +164,19 @@ int sti_reload(sti_set *s, const adm_model *m, int *reset, char *err, size_t err
  * says how they are recognised).  Set-up only (sti_create, and again after sti_reload).
  * Returns 0, or -1 with err naming the VARIABLE. */
 int sti_scaling_bind(const adm_model *m, sti_set *s, char *err, size_t errlen);
+
+/* Whether a statement of tire t (its GFORCE, its ARRAY or one of its DIFFs) has an
+ * adams_view_name that is prefix[0..plen) or begins with it followed by '_' or '.'
+ * (`TR_Front_Tires.til_wheel` names `TR_Front_Tires.til_wheel_tire_forces`): how the online
+ * scaling VARIABLEs and the user ARRAYs, tied to their tire by view name only, find it. */
+int sti_tire_view_named(const adm_deck *deck, const sti_tire *t, const adm_model *m, const char *prefix,
+                        size_t plen);
+
+/* Applies the tires' user ARRAYs (adams_view_name `<tire>_user_array`; tire/sti_user_array.c):
+ * first value 5215 and second a SPLINE id replace the tire's vertical deflection -> load curve
+ * by that SPLINE (the 5.2.1 tire's dataset SPLINE option).  Set-up only (sti_create, and again
+ * after sti_reload).  Returns 0, or -1 with err naming the ARRAY or the SPLINE. */
+int sti_user_array_bind(const adm_model *m, sti_set *s, char *err, size_t errlen);
 
 /* Evaluates tire t at the current kinematics stage of d with the DIFF states of y. */
 void sti_evaluate(const struct dae_data *d, const double *y, int t, sti_eval *e);

@@ -462,7 +462,7 @@ sti_set *sti_create(const adm_model *m, char *err, size_t errlen)
             sti_free(s);
             return NULL;
         }
-    if (sti_scaling_bind(m, s, err, errlen)) {
+    if (sti_scaling_bind(m, s, err, errlen) || sti_user_array_bind(m, s, err, errlen)) {
         sti_free(s);
         return NULL;
     }
@@ -556,5 +556,7 @@ int sti_reload(sti_set *s, const adm_model *m, int *reset, char *err, size_t err
     }
     /* a reloaded tire may have another model: its scaling factors are looked up again */
     if (reloaded > 0 && sti_scaling_bind(m, s, err, errlen)) return -1;
+    /* a reloaded tire's model is fresh: its dataset SPLINE load curve is applied again */
+    if (reloaded > 0 && sti_user_array_bind(m, s, err, errlen)) return -1;
     return reloaded;
 }

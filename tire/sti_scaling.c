@@ -56,10 +56,8 @@ static int view_name_matches(const char *vn, const char *prefix, size_t plen)
     return vn[plen] == '\0' || vn[plen] == '_' || vn[plen] == '.';
 }
 
-/* Whether a statement of the tire (its GFORCE, ARRAY or a DIFF) carries a view name that the
- * prefix names. */
-static int tire_named(const adm_deck *deck, const sti_tire *t, const adm_model *m, const char *prefix,
-                      size_t plen)
+int sti_tire_view_named(const adm_deck *deck, const sti_tire *t, const adm_model *m, const char *prefix,
+                        size_t plen)
 {
     int n = adm_deck_statement_count(deck);
     for (int k = 0; k < n; k++) {
@@ -94,7 +92,7 @@ int sti_scaling_bind(const adm_model *m, sti_set *s, char *err, size_t errlen)
         if (var < 0) continue; /* not compiled (the model reports it) */
         int owner = -1, owners = 0;
         for (int t = 0; t < s->n; t++)
-            if (tire_named(m->deck, &s->tire[t], m, vn, plen)) {
+            if (sti_tire_view_named(m->deck, &s->tire[t], m, vn, plen)) {
                 owner = t;
                 owners++;
             }

@@ -53,9 +53,11 @@
  * Contact: VERTICAL_FORCE_METHOD = POINT_FOLLOWER or EQUIVALENT_PLANE (EQUIVALENT_PLANE_ANGLE in
  *   degrees, whatever [UNITS] ANGLE says, as the seed defines it; EQUIVALENT_PLANE_INCREMENTS),
  *   handed to the STI through contact_spec.
- * The seed's dataset SPLINE option (a user ARRAY 5215, spline id) is not read: the STI statement
- *   set names no user array for the tire (see the report of issue 10); the property file's
- *   stiffness or [DEFLECTION_LOAD_CURVE] is used. */
+ * Dataset SPLINE vertical stiffness (seed: "If the first value in the user array is equal to
+ *   '5215', the spline vertical stiffness is used"): the STI finds the tire's user ARRAY and its
+ *   SPLINE at set-up (tire/sti_user_array.c) and hands the points to set_load_curve, which
+ *   replaces the property file's Kz rho^theta or [DEFLECTION_LOAD_CURVE] by that curve (the same
+ *   not-a-knot cubic spline as the file's curve); the residual path is unchanged. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -268,6 +270,21 @@ static double t521_rolling_radius(const void *mv, double rho, double fz)
     return m->r0 - rho;
 }
 
+/* The dataset SPLINE's deflection -> load curve in place of the file's stiffness (see the
+ * header comment). */
+static int t521_set_load_curve(void *mv, const double *x, const double *y, int n, int linear_extrapolate)
+{
+    t521_model *m = mv;
+    tire_load_curve fresh;
+    if (!tire_load_curve_from_points(x, y, n, linear_extrapolate, &fresh)) {
+        tire_load_curve_free(&fresh);
+        return -1;
+    }
+    tire_load_curve_free(&m->curve);
+    m->curve = fresh;
+    return 0;
+}
+
 static void t521_contact_spec(const void *mv, tire_contact_spec *spec)
 {
     const t521_model *m = mv;
@@ -415,4 +432,5 @@ const tire_model_ops tire_model_521 = {
     .penetration_at_load = t521_penetration_at_load,
     .channel_names = t521_channels,
     .contact_spec = t521_contact_spec,
+    .set_load_curve = t521_set_load_curve,
 };

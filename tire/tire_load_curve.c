@@ -60,6 +60,27 @@ int tire_load_curve_read(const teim_file *f, const teim_block *b, int min_rows, 
     return 1;
 }
 
+int tire_load_curve_from_points(const double *x, const double *y, int n, int linear_extrapolate,
+                                tire_load_curve *c)
+{
+    memset(c, 0, sizeof *c);
+    if (n < 1) return 0;
+    c->data = malloc(sizeof(double) * 2 * (size_t)n);
+    if (!c->data) return 0;
+    memcpy(c->data, x, sizeof(double) * (size_t)n);
+    memcpy(c->data + n, y, sizeof(double) * (size_t)n);
+    c->spline.nx = n;
+    c->spline.x = c->data;
+    c->spline.y = c->data + n;
+    c->spline.linear_extrapolate = linear_extrapolate;
+    if (expr_spline_prepare(&c->spline) != 0) {
+        expr_spline_release(&c->spline);
+        return 0;
+    }
+    c->present = 1;
+    return 1;
+}
+
 double tire_load_curve_at(const tire_load_curve *c, double pen)
 {
     double v = 0.0;

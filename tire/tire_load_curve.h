@@ -23,6 +23,13 @@ typedef struct tire_load_curve {
 int tire_load_curve_read(const teim_file *f, const teim_block *b, int min_rows, int nonneg_load,
                          tire_load_curve *c, diag_list *d);
 
+/* Builds c from n points given in SI (pen in m, strictly increasing; fz in N), copied: the
+ * dataset SPLINE of the 5.2.1 tire.  linear_extrapolate: continue the end tangent lines rather
+ * than the end cubics.  1 on success, 0 when the points cannot make a spline or memory runs out
+ * (then c->present is 0; tire_load_curve_free still releases c). */
+int tire_load_curve_from_points(const double *x, const double *y, int n, int linear_extrapolate,
+                                tire_load_curve *c);
+
 /* The curve at pen (NAN when the spline cannot be evaluated). */
 double tire_load_curve_at(const tire_load_curve *c, double pen);
 

@@ -156,6 +156,13 @@ typedef struct tire_model_ops {
      * when it has no factor of that name that can change during a run.  NULL: none (set-up
      * only, may do string work). */
     int (*scaling_factor)(const void *model, const char *name);
+    /* Optional: replaces the vertical spring's deflection -> load curve by n points (x the
+     * deflection in m, strictly increasing; y the load in N), a not-a-knot cubic spline as the
+     * property file's [DEFLECTION_LOAD_CURVE] (continued by the end tangent line when
+     * linear_extrapolate is set).  The 5.2.1 tire's dataset SPLINE option (tire/sti_user_array.c).
+     * Set-up only (allocates).  0, or -1 when the curve cannot be built (the model unchanged).
+     * NULL: the model has no such option. */
+    int (*set_load_curve)(void *model, const double *x, const double *y, int n, int linear_extrapolate);
 } tire_model_ops;
 
 /* A loaded tire: which model and its parameters. */
