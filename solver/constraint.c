@@ -376,7 +376,12 @@ int constraint_eval(constraint_type t, const constraint_params *p,
                              : t == CONSTRAINT_MOTION_B2     ? JOINT_COORD_B2
                              : t == CONSTRAINT_MOTION_B3     ? JOINT_COORD_B3
                                                              : JOINT_COORD_TRANSLATION;
-        coord(k, p->theta_ref, &I, &J, ti, tj, &rows[n]);
+        /* An angle is unwrapped against the prescribed f(t), not the angle committed at the last
+         * output: a wheel spun by a MOTION turns by more than π between two output times when
+         * the output step is long (a 10 m/s tire rig in 0.085 s), and a stale reference then
+         * puts the measured angle on the wrong branch, a 2π jump of Φ that no step size
+         * resolves (IDA_CONV_FAIL).  Against f(t) the branch is right while |Φ| < π. */
+        coord(k, p->f, &I, &J, ti, tj, &rows[n]);
         /* Φ = c − f(t): Φ_t = −ḟ, Φ_tt = −f̈, folded into ν and γ via h. */
         rows[n].f -= p->f;
         rows[n].h -= p->f_ddot;

@@ -67,9 +67,10 @@
  * Joint coordinates (I relative to J, as Adams measures them):
  *   translation = d·z_J;  rotation θ = atan2(x_I·y_J, x_I·x_J), the angle of x_I about z_J from
  *   x_J, right-handed.  Angles returned by atan2 lie in (−π, π]; every row that uses an angle
- *   (RACKPIN, SCREW, MOTION_ROTATION, MOTION_B1, MOTION_B3) unwraps it against
- *   params->theta_ref with angle_unwrap(),
- *   so the caller keeps the cumulative angle of the last accepted state there.
+ *   (RACKPIN, SCREW) unwraps it against params->theta_ref with angle_unwrap(), so the caller
+ *   keeps the cumulative angle of the last accepted state there; the MOTIONs (MOTION_ROTATION,
+ *   MOTION_B1, MOTION_B3) unwrap it against their prescribed f(t), which stays right however
+ *   far the angle turns between two output times.
  * ORIENTATION-type rows also vanish at some flipped orientations (e.g. a half turn about y_J);
  * position assembly must start near the intended configuration, as in Adams. */
 #ifndef ADMRUN_CONSTRAINT_H

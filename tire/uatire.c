@@ -47,9 +47,11 @@
  *   du1/dt = -Vsx - D u1 / REL_LEN_LON,  dv1/dt = Vsy - D v1 / REL_LEN_LAT  (D as above: Vr in
  *   traction, as the seed says), kappa' = u1 / REL_LEN_LON - kx Vsx, tan(alpha') = v1 / REL_LEN_LAT
  *   - ky Vsy replace -Vsx/D and Vsy/D; kx = 100 ky, ky = LOW_SPEED_DAMPING (the seed's
- *   "kVlow_x = 100 kVlow_y = LOW_SPEED_DAMPING"), faded linearly from full at |Vx| = 0 to none
- *   at |Vx| = LOW_SPEED_THRESHOLD (the seed applies them "below" it; the fade keeps the force
- *   continuous).  The seed writes -kVlow_y vsy in its SAE axes; here both terms damp the slip
+ *   "kVlow_x = 100 kVlow_y = LOW_SPEED_DAMPING"), faded from full at |Vx| = 0 to none at
+ *   |Vx| = LOW_SPEED_THRESHOLD by Adams' cubic STEP(|Vx|, 0, 1, LOW_SPEED_THRESHOLD, 0) (the seed
+ *   applies them "below" it; a switch would make the force jump, a linear fade would still kink
+ *   it at the threshold, which costs the integrator a step-size collapse each time a wheel
+ *   crosses it; the STEP's slope is zero at both ends).  The seed writes -kVlow_y vsy in its SAE axes; here both terms damp the slip
  *   velocity (the physically correct sign).  A zero relaxation length: that state decays.
  * USE_MODE: 0 steady state, 1 relaxation, 2 relaxation and the start-up smoothing of Fx, Fy, Mz
  *   by STEP(time, 0, 0, 0.1, 1) (the seed's header table lost its column marks).
@@ -338,6 +340,14 @@ static int ua_steady(const void *mv, const tire_input *in, tire_output *out)
     return tire_output_finite_or_clear(out);
 }
 
+/* STEP(|vx|, 0, 1, LOW_SPEED_THRESHOLD, 0): the weight of the low-speed damping terms. */
+static double low_speed_fade(const ua_model *m, double vx)
+{
+    if (!(m->v_low > 0)) return 0.0;
+    double u = fabs(vx) / m->v_low;
+    return u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u);
+}
+
 static int ua_transient(const void *mv, const tire_input *in, const double *state,
                         tire_output *out, double *state_dot)
 {
@@ -345,7 +355,7 @@ static int ua_transient(const void *mv, const tire_input *in, const double *stat
     int mode = in->use_mode == TIRE_USE_MODE_FILE ? m->use_mode : in->use_mode;
     double d = slip_speed(in);
     double kappa_s = -in->vsx / d, tan_a = in->vsy / d;
-    double fade = m->v_low > 0 ? fmax(0.0, 1.0 - fabs(in->vcx) / m->v_low) : 0.0;
+    double fade = low_speed_fade(m, in->vcx);
     double ky = m->k_low * fade, kx = 100.0 * ky;
     if (mode >= 1 && m->sigma_x > 0) {
         state_dot[0] = -in->vsx - d * state[0] / m->sigma_x;

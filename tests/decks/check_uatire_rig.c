@@ -9,8 +9,12 @@
  *   S* = hypot(Ss, S_alpha), mu = UMAX - (UMAX - UMIN) min(1, S*), mu_x = mu Ss/S*,
  *   mu_y = mu S_alpha/S*, Sn = hypot(Cs Ss, Ca S_alpha) / (3 mu Fz), ln = 1 - Sn (elastic),
  *   P = 1 - 3 ln^2 + 2 ln^3, Fx = Cs Ss ln^2 + mu_x Fz P, Fy = -(Ca S_alpha ln^2 + mu_y Fz P).
- * The run uses --hmax 2 ms: with IDA's own step choice this rig stops at t = 0.084 s
- * (IDA_CONV_FAIL, noted in the issue-10 report). */
+ * Two runs: 12 output steps with --hmax 2 ms, and a single output step (DTOUT 0.6 s, 12 times
+ * longer) with IDA's own step choice.  The second used to stop at t = 0.0844 s with
+ * IDA_CONV_FAIL: the wheel's spin MOTION (37 rad/s) turns it by pi then, and the MOTION's angle
+ * was unwrapped against the angle committed at the last output (t = 0), so its constraint jumped
+ * by 2 pi; the MOTION rows now unwrap against their prescribed f(t) (solver/constraint.c).  Both
+ * runs must give the same closed-form steady forces. */
 #include "deck_check.h"
 
 #define CS 80000.0
@@ -26,17 +30,12 @@ static double last(const dc_csv *c, const char *name)
 
 static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
 
-int main(int argc, char **argv)
+/* One run of the rig with `steps` output steps over 0.6 s (hmax <= 0: IDA's own step choice)
+ * and its steady forces against the closed form. */
+static void check_run(const char *admrun, const char *src, const char *dir, int steps, double hmax)
 {
-    if (argc < 4) {
-        fprintf(stderr, "usage: %s ADMRUN SOURCE_DIR WORK_DIR\n", argv[0]);
-        return 2;
-    }
-    const char *admrun = argv[1], *src = argv[2], *work = argv[3];
-    char dir[4096];
-    snprintf(dir, sizeof dir, "%s/uatire_rig", work);
     dc_csv csv;
-    if (dc_run_and_read(admrun, src, dir, "tests/data/tires/uatire/ua_rig.adm", 0.6, 12, 1e-7, 2e-3,
+    if (dc_run_and_read(admrun, src, dir, "tests/data/tires/uatire/ua_rig.adm", 0.6, steps, 1e-7, hmax,
                         &csv) == 0) {
         double kappa = last(&csv, "2.x") / 100.0, alpha = last(&csv, "2.y") * M_PI / 180.0;
         double fx = last(&csv, "3.x"), fy = last(&csv, "3.y"), fz = last(&csv, "3.z");
@@ -58,5 +57,19 @@ int main(int argc, char **argv)
                "(deck / equations)\n", kappa, alpha * 180.0 / M_PI, fz, sn, fy, fy_ref, fx, fx_ref);
         dc_csv_free(&csv);
     }
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 4) {
+        fprintf(stderr, "usage: %s ADMRUN SOURCE_DIR WORK_DIR\n", argv[0]);
+        return 2;
+    }
+    const char *admrun = argv[1], *src = argv[2], *work = argv[3];
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s/uatire_rig", work);
+    check_run(admrun, src, dir, 12, 2e-3);
+    snprintf(dir, sizeof dir, "%s/uatire_rig_one_output", work);
+    check_run(admrun, src, dir, 1, 0.0);
     return dc_finish("uatire_rig");
 }

@@ -386,6 +386,14 @@ static void check_coordinates(void)
         CHECK_NEAR(phi[0], 0, 1e-12, 0);
         CHECK_NEAR(nu[0], 0.25, 0, 0);
         CHECK_NEAR(gamma[0], -0.5, 1e-15, 0); /* zero twists: γ = −Φ_tt = f̈ */
+        /* ... also when the angle committed at the last output is more than π behind (a wheel
+           spun by a MOTION over a long output step): the branch follows f(t), so Φ is the
+           small constraint error, not a 2π jump. */
+        p.theta_ref = 0.0;
+        p.f = th + 0.05;
+        constraint_eval(CONSTRAINT_MOTION_ROTATION, &p, &c.pi, NULL, &c.mi, &c.pj, NULL, &c.mj,
+                        phi, NULL, NULL, NULL, NULL);
+        CHECK_NEAR(phi[0], -0.05, 1e-12, 0);
         p.f = 0.37;
         constraint_eval(CONSTRAINT_MOTION_TRANSLATION, &p, &c.pi, NULL, &c.mi, &c.pj, NULL, &c.mj,
                         phi, NULL, NULL, NULL, NULL);
