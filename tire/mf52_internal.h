@@ -42,6 +42,15 @@ void pactime_aligning_coefficients(const mf52_params *p, const mf52_point *pt, m
  * <= 0: the file's INFLPRES, i.e. p->dpi), p0 = NOMPRES. */
 double mf61_pressure_increment(const mf52_params *p, double pressure);
 
+/* MF-Tyre 6.1 / 6.2 relaxation lengths (m) at load Fz, inclination gamma and pressure increment
+ * dpi (2010 paper eq. 17-19, MF-Tyre 6.1 A3.9): sigma_kappa = |Kxk/Cx|, sigma_alpha = |Kya/Cy|,
+ * Kxk (4.E15) and Kya (4.E25) the steady slip stiffnesses with their pressure terms,
+ *   Cx = LONGITUDINAL_STIFFNESS (1 + PCFX1 dfz + PCFX2 dfz^2)(1 + PCFX3 dpi),
+ *   Cy = LATERAL_STIFFNESS (1 + PCFY1 dfz + PCFY2 dfz^2)(1 + PCFY3 dpi).
+ * 0 where there is no contact or no positive carcass stiffness. */
+void mf61_relaxation_lengths(const mf52_params *p, double Fz, double gamma, double dpi,
+                             double *sigma_kappa, double *sigma_alpha);
+
 /* MF-Tyre 6.1 / 6.2 (p->mf6): every force and moment at the point, before the USE_MODE masks,
  * the load scaling and the mirroring that mf52_steady applies to all files.  `mode` is the units
  * digit of |USE_MODE| (>= 4: combined slip).  See tire/mf61_forces.c. */

@@ -249,7 +249,17 @@
     /* QSY7 = 1 when absent: My then grows with Fz as MF 5.2's law does */          \
     X(QSY7, "ROLLING_COEFFICIENTS", 1.0, NULL)                                      \
     X(QSY8, "ROLLING_COEFFICIENTS", 0.0, NULL)                                      \
-    X(PFZ1, "VERTICAL", 0.0, NULL)
+    X(PFZ1, "VERTICAL", 0.0, NULL)                                                  \
+    /* MF 6.x relaxation lengths (USE_MODE 11-15): sigma = |K/C| with the carcass         \
+       stiffnesses C at the load and pressure (tire/mf52_transient.h) */                  \
+    X(LONGITUDINAL_STIFFNESS, "STRUCTURAL", 0.0, "force/length")                    \
+    X(LATERAL_STIFFNESS, "STRUCTURAL", 0.0, "force/length")                         \
+    X(PCFX1, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFX2, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFX3, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFY1, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFY2, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFY3, "STRUCTURAL", 0.0, NULL)
 
 #define MF52_ENUM_ENTRY_(name, block, def, dims) MF52_##name,
 typedef enum mf52_param_id { MF52_PARAMETER_TABLE(MF52_ENUM_ENTRY_) MF52_NPARAMS } mf52_param_id;

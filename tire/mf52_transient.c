@@ -1,5 +1,6 @@
 /* PAC2002 / MF 5.2 stretched-string transient model, USE_MODE 11-15 (see mf52_transient.h). */
 #include "tire/mf52_transient.h"
+#include "tire/mf52_internal.h"
 #include "tire/tire_relaxation.h"
 
 #include <math.h>
@@ -21,6 +22,11 @@ int mf52_is_string_mode(int use_mode)
 
 static double length_kappa(const mf52_params *p, double fz)
 {
+    if (p->mf6) {
+        double sk, sa;
+        mf61_relaxation_lengths(p, fz, 0.0, p->dpi, &sk, &sa);
+        return sk;
+    }
     double fz0 = P(FNOMIN), fz0p = P(LFZO) * fz0;
     if (!(fz > 0.0) || !(fz0p > 0.0)) return 0.0;
     double dfz = (fz - fz0p) / fz0p;
@@ -31,6 +37,11 @@ static double length_kappa(const mf52_params *p, double fz)
 
 static double length_alpha(const mf52_params *p, double fz, double gamma)
 {
+    if (p->mf6) {
+        double sk, sa;
+        mf61_relaxation_lengths(p, fz, gamma, p->dpi, &sk, &sa);
+        return sa;
+    }
     double fz0p = P(LFZO) * P(FNOMIN);
     if (!(fz > 0.0) || !(fz0p > 0.0) || P(PTY2) == 0.0) return 0.0;
     double x = fz / (P(PTY2) * fz0p);                 /* sin(2 atan(x)) = 2x / (1 + x^2) */
@@ -119,9 +130,21 @@ static int require(const teim_file *f, const mf52_params *p, mf52_param_id id, i
 
 int mf52_transient_check(const teim_file *f, const mf52_params *p, diag_list *d)
 {
-    if (!mf52_is_string_mode(p->use_mode) || p->mf6) return 0; /* MF 6.x: not this model */
+    if (!mf52_is_string_mode(p->use_mode)) return 0;
     int rc = 0;
     double fz0 = P(FNOMIN);
+    if (p->mf6) {
+        /* MF 6.x: the lengths come from the carcass stiffnesses of [STRUCTURAL] */
+        if (needs_kappa(p->use_mode) &&
+            require(f, p, MF52_LONGITUDINAL_STIFFNESS, length_kappa(p, fz0) > 0.0,
+                    "longitudinal relaxation length |Kxk/Cx|", d))
+            rc = -1;
+        if (needs_alpha(p->use_mode) &&
+            require(f, p, MF52_LATERAL_STIFFNESS, length_alpha(p, fz0, 0.0) > 0.0,
+                    "lateral relaxation length |Kya/Cy|", d))
+            rc = -1;
+        return rc;
+    }
     if (needs_kappa(p->use_mode)) {
         if (require(f, p, MF52_PTX1, P(PTX1) > 0.0, "longitudinal relaxation length", d)) rc = -1;
         else if (require(f, p, MF52_LSGKP, length_kappa(p, fz0) > 0.0,

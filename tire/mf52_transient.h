@@ -26,6 +26,17 @@
  * validated against TNO's model) have exp(-PTX3 dfz), which is taken here (PTX3 is small in
  * fitted files, 0.036 in datasets/pac2002_transient: 0.2 % at 5 % overload).
  *
+ * MF-Tyre 6.1 / 6.2 files (p->mf6) have no PTX/PTY: their lengths are the slip stiffness over
+ * the carcass stiffness (2010 paper eq. 17-19; MF-Tyre 6.1 A3.9, as MFeval's calculateRelax),
+ *   sigma_kappa = |Kxk / Cx|,  Cx = LONGITUDINAL_STIFFNESS (1 + PCFX1 dfz + PCFX2 dfz^2)(1 + PCFX3 dpi)
+ *   sigma_alpha = |Kya / Cy|,  Cy = LATERAL_STIFFNESS (1 + PCFY1 dfz + PCFY2 dfz^2)(1 + PCFY3 dpi)
+ * with Kxk, Kya the 6.1 steady stiffnesses (pressure terms PPX1-2, PPY1-2, camber PKY3, PKY5)
+ * of tire/mf61_forces.c at the load, the inclination and the file's INFLPRES (p->dpi); LSGKP,
+ * LSGAL are MF 5.2 factors and do not apply.  The Kya is the one without turn slip (zeta3 = 1):
+ * the relaxation length is a property of the carcass, not of the spin.  The load check asks
+ * for [STRUCTURAL] LONGITUDINAL_STIFFNESS (modes 11, 13-15) and LATERAL_STIFFNESS (12-15)
+ * giving positive lengths at FNOMIN.
+ *
  * USE_MODE 11-15 (seed table "USE_MODE Values of PAC2002"): the units digit picks the outputs
  * and the slip combination as in steady state (1 Fx My, 2 Fy Mx Mz, 3 uncombined, 4 combined,
  * 5 combined + turn slip); the tens digit 1 replaces kappa and alpha by the lagged kappa',

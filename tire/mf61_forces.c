@@ -65,6 +65,46 @@ double mf61_pressure_increment(const mf52_params *p, double pressure)
     return (pressure - p0) / p0;
 }
 
+/* 4.E15: the longitudinal slip stiffness with its pressure terms. */
+static double slip_stiffness(const mf52_params *p, double Fz, double dfz, double dpi)
+{
+    return Fz * (P(PKX1) + P(PKX2) * dfz) * exp(P(PKX3) * dfz) *
+           (1.0 + P(PPX1) * dpi + P(PPX2) * dpi * dpi) * P(LKX);
+}
+
+/* 4.E25: the cornering stiffness at inclination g (before any turn-slip factor).  With PKY4 = 2
+ * (the usual value) sin(2 atan(u)) = 2u/(1 + u^2), the form the MF 5.2 code uses, so that both
+ * give the same bits. */
+static double cornering_stiffness(const mf52_params *p, double Fz, double Fz0p, double g,
+                                  double dpi)
+{
+    double den = (P(PKY2) + P(PKY5) * g * g) * (1.0 + P(PPY2) * dpi);
+    double u = Fz / (den * Fz0p);
+    double shape = P(PKY4) == 2.0 ? 2.0 * u / (1.0 + u * u) : sin(P(PKY4) * atan(u));
+    double ky0 = P(PKY1) * Fz0p * (1.0 + P(PPY1) * dpi) * shape * P(LKY);
+    return ky0 * (1.0 - P(PKY3) * fabs(g));
+}
+
+/* The carcass stiffness C0 (1 + c1 dfz + c2 dfz^2)(1 + c3 dpi) of the 2010 paper's eq. 17, 18. */
+static double carcass_stiffness(double c0, double c1, double c2, double c3, double dfz,
+                                double dpi)
+{
+    return c0 * (1.0 + c1 * dfz + c2 * dfz * dfz) * (1.0 + c3 * dpi);
+}
+
+void mf61_relaxation_lengths(const mf52_params *p, double Fz, double gamma, double dpi,
+                             double *sigma_kappa, double *sigma_alpha)
+{
+    *sigma_kappa = *sigma_alpha = 0.0;
+    double Fz0p = P(LFZO) * P(FNOMIN);
+    if (!(Fz > 0.0) || !(Fz0p > 0.0)) return;
+    double dfz = (Fz - Fz0p) / Fz0p;
+    double cx = carcass_stiffness(P(LONGITUDINAL_STIFFNESS), P(PCFX1), P(PCFX2), P(PCFX3), dfz, dpi);
+    double cy = carcass_stiffness(P(LATERAL_STIFFNESS), P(PCFY1), P(PCFY2), P(PCFY3), dfz, dpi);
+    if (cx > 0.0) *sigma_kappa = fabs(slip_stiffness(p, Fz, dfz, dpi) / cx);
+    if (cy > 0.0) *sigma_alpha = fabs(cornering_stiffness(p, Fz, Fz0p, gamma, dpi) / cy);
+}
+
 /* The pure-side-slip quantities at inclination g (the actual one, or 0 for the force the trail
  * multiplies). */
 typedef struct lateral61 {
@@ -78,13 +118,7 @@ static void lateral_pure(const mf52_params *p, const mf52_point *pt, double g, l
     l->muy = (P(PDY1) + P(PDY2) * dfz) * (1.0 + P(PPY3) * dpi + P(PPY4) * dpi * dpi) *
              (1.0 - P(PDY3) * g * g) * pt->lmuy;                                    /* 4.E23 */
     l->Dy = l->muy * Fz;                                                            /* 4.E22 */
-    /* 4.E25.  With PKY4 = 2 (the usual value) sin(2 atan(u)) = 2u/(1 + u^2), the form the
-     * MF 5.2 code uses, so that both give the same bits. */
-    double den = (P(PKY2) + P(PKY5) * g * g) * (1.0 + P(PPY2) * dpi);
-    double u = Fz / (den * pt->Fz0p);
-    double shape = P(PKY4) == 2.0 ? 2.0 * u / (1.0 + u * u) : sin(P(PKY4) * atan(u));
-    double ky0 = P(PKY1) * pt->Fz0p * (1.0 + P(PPY1) * dpi) * shape * P(LKY);
-    l->Kya = ky0 * (1.0 - P(PKY3) * fabs(g));
+    l->Kya = cornering_stiffness(p, Fz, pt->Fz0p, g, dpi);                         /* 4.E25 */
     l->Kyg0 = Fz * (P(PKY6) + P(PKY7) * dfz) * (1.0 + P(PPY5) * dpi) * P(LKYC);     /* 4.E30 */
     l->SVyg = Fz * (P(PVY3) + P(PVY4) * dfz) * g * P(LKYC) * pt->lmuy;              /* 4.E28 */
     l->SVy = Fz * ((P(PVY1) + P(PVY2) * dfz) * P(LVY)) * pt->lmuy + l->SVyg;        /* 4.E29 */
@@ -109,8 +143,7 @@ static void longitudinal_pure(const mf52_params *p, const mf52_point *pt, mf52_o
     o->Dx = o->mux * Fz;                                                            /* 4.E12 */
     o->Ex = at_most_one((P(PEX1) + P(PEX2) * dfz + P(PEX3) * dfz * dfz) *
                         (1.0 - P(PEX4) * sgn(kx)) * P(LEX));                        /* 4.E14 */
-    o->Kxk = Fz * (P(PKX1) + P(PKX2) * dfz) * exp(P(PKX3) * dfz) *
-             (1.0 + P(PPX1) * dpi + P(PPX2) * dpi * dpi) * P(LKX);                  /* 4.E15 */
+    o->Kxk = slip_stiffness(p, Fz, dfz, dpi);                                       /* 4.E15 */
     o->Bx = mf52_stiffness_factor(o->Kxk, o->Cx, o->Dx);                            /* 4.E16 */
     o->SVx = Fz * (P(PVX1) + P(PVX2) * dfz) * P(LVX) * pt->lmux;                    /* 4.E18 */
     o->Fx0 = mf52_sine_formula(o->Bx, o->Cx, o->Dx, o->Ex, kx) + o->SVx;            /* 4.E9 */

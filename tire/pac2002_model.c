@@ -14,9 +14,9 @@
  *    (tire/mf52_contact_mass.h), 9 states on the tire's DIFFs, evaluated by pac_transient as the
  *    steady-state model at the contact body's slips plus the carcass.  11-15: the stretched-string
  *    relaxation (tire/mf52_transient.h), two states (the string deflections u, v on the ARRAY's
- *    two DIFFs), kappa and alpha replaced by the lagged slips; an MF 6.x file's 11-15 (relaxation
- *    lengths from the carcass stiffnesses, not PTX/PTY) are evaluated as their steady mode and
- *    the load says so once per tire.  An override outside 0..5, 10..15, 20..25 (either sign)
+ *    two DIFFs), kappa and alpha replaced by the lagged slips; an MF 6.x file's lengths come
+ *    from its slip and carcass stiffnesses (|Kxk/Cx|, |Kya/Cy|, [STRUCTURAL]) instead of
+ *    PTX/PTY.  An override outside 0..5, 10..15, 20..25 (either sign)
  *    cannot be evaluated: -1;
  *  - online scaling: the [SCALING_COEFFICIENTS] factors (except LCZ, which the vertical model
  *    takes at load) can follow a VARIABLE (tire/sti_scaling.c): the steady evaluation then runs
@@ -134,15 +134,6 @@ static void *pac_load(const teim_file *f, diag_list *d)
         return NULL;
     }
     m->contact_mass = a >= 20;
-    if (a >= 10 && a < 20 && m->p.mf6) {
-        const teim_key *k = teim_find_key(teim_find_block(f, "MODEL"), "USE_MODE");
-        src_loc loc = {f->nblocks > 0 ? f->blocks[0].loc.file : f->name, 0, 0};
-        diag_warning(d, k ? k->value.loc : loc,
-                     "[MODEL] USE_MODE %d: the %s transient behaviour is not modelled yet; this "
-                     "tire is evaluated in steady state as USE_MODE %d", m->p.use_mode,
-                     "MF 6.x relaxation (from the carcass stiffnesses)",
-                     (m->p.use_mode < 0 ? -1 : 1) * (a % 10));
-    }
     return m;
 }
 
@@ -150,7 +141,7 @@ static int pac_nstates(const void *mv)
 {
     const pac_model *m = mv;
     if (m->contact_mass) return MF52_CM_NSTATES;
-    return !m->p.mf6 && mf52_is_string_mode(m->p.use_mode) ? MF52_STRING_NSTATES : 0;
+    return mf52_is_string_mode(m->p.use_mode) ? MF52_STRING_NSTATES : 0;
 }
 
 /* The model the evaluation runs on: m itself, or (online scaling) a copy in *scaled with the
