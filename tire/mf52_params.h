@@ -226,6 +226,7 @@
     X(PRESMAX, "INFLATION_PRESSURE_RANGE", 1e300, "pressure")                       \
     X(LKYC, "SCALING_COEFFICIENTS", 1.0, NULL)                                      \
     X(LKZC, "SCALING_COEFFICIENTS", 1.0, NULL)                                      \
+    X(LMP, "SCALING_COEFFICIENTS", 1.0, NULL)                                       \
     X(PPX1, "LONGITUDINAL_COEFFICIENTS", 0.0, NULL)                                 \
     X(PPX2, "LONGITUDINAL_COEFFICIENTS", 0.0, NULL)                                 \
     X(PPX3, "LONGITUDINAL_COEFFICIENTS", 0.0, NULL)                                 \

@@ -40,7 +40,12 @@
  *    backwards the slip definitions of the STI already use |Vcx|.
  *  - LGAX, LGAY, LGAZ are PAC2002 names; MF 6.x scales camber with LKYC / LKZC only, so here the
  *    inclination enters unscaled.
- * Turn slip (zeta_i) is not modelled: every zeta = 1, as in mf52_forces.c.  MF 6.2 files are
+ * Turn slip (USE_MODE units digit 5, [TURNSLIP_COEFFICIENTS] with the 6.1 names, which are the
+ * PAC2002 ones): the zeta factors of tire/mf52_turn_slip.c on the 6.1 quantities, book §4.3.3
+ * with 4.E22-4.E47: zeta1 on Dx, SVx; zeta2 on Dy, SVy, SVyg and Dr's QDZ6/7 term; zeta3 on Kya;
+ * zeta0 = 0 and zeta4 in SHy (4.E27), the spin shift's stiffness from 6.1's Kyg0 (4.E30); zeta5
+ * on Dt; zeta6 on Br; zeta0 on Dr's camber term; zeta7 = Cr and zeta8 - 1 in Mzr.  Without turn
+ * slip every zeta is 1 and the code multiplies by exactly 1.  MF 6.2 files are
  * evaluated with these equations (its force and moment equations are 6.1's; it differs in the
  * loaded-radius model, see mf52_vertical.h). */
 #include <math.h>
@@ -111,19 +116,36 @@ typedef struct lateral61 {
     double Kya, Kyg0, SVyg, SHy, SVy, Cy, muy, Dy, Ey, By, Fy0;
 } lateral61;
 
-static void lateral_pure(const mf52_params *p, const mf52_point *pt, double g, lateral61 *l)
+static void lateral_pure(const mf52_params *p, const mf52_point *pt, double g, mf52_zeta *z,
+                         lateral61 *l)
 {
     double dfz = pt->dfz, Fz = pt->Fz, dpi = pt->dpi;
+    if (pt->ts) mf52_zeta_lateral_peak(pt->ts, pt->R0, dfz, pt->alpha, z);         /* zeta2, 3 */
+    double zeta2 = z->z[2];
     l->Cy = P(PCY1) * P(LCY);                                                       /* 4.E21 */
     l->muy = (P(PDY1) + P(PDY2) * dfz) * (1.0 + P(PPY3) * dpi + P(PPY4) * dpi * dpi) *
              (1.0 - P(PDY3) * g * g) * pt->lmuy;                                    /* 4.E23 */
-    l->Dy = l->muy * Fz;                                                            /* 4.E22 */
-    l->Kya = cornering_stiffness(p, Fz, pt->Fz0p, g, dpi);                         /* 4.E25 */
+    l->Dy = l->muy * Fz * zeta2;                                                    /* 4.E22 */
+    l->Kya = cornering_stiffness(p, Fz, pt->Fz0p, g, dpi) * z->z[3];                /* 4.E25 */
     l->Kyg0 = Fz * (P(PKY6) + P(PKY7) * dfz) * (1.0 + P(PPY5) * dpi) * P(LKYC);     /* 4.E30 */
-    l->SVyg = Fz * (P(PVY3) + P(PVY4) * dfz) * g * P(LKYC) * pt->lmuy;              /* 4.E28 */
-    l->SVy = Fz * ((P(PVY1) + P(PVY2) * dfz) * P(LVY)) * pt->lmuy + l->SVyg;        /* 4.E29 */
-    l->SHy = (P(PHY1) + P(PHY2) * dfz) * P(LHY) +
-             (l->Kya != 0.0 ? (l->Kyg0 * g - l->SVyg) / l->Kya : 0.0);              /* 4.E27 */
+    l->SVyg = Fz * (P(PVY3) + P(PVY4) * dfz) * g * P(LKYC) * pt->lmuy * zeta2;      /* 4.E28 */
+    l->SVy = Fz * ((P(PVY1) + P(PVY2) * dfz) * P(LVY)) * pt->lmuy * zeta2 + l->SVyg; /* 4.E29 */
+    if (pt->ts) {
+        /* 4.E27 with turn slip: zeta0 = 0 drops the camber shift, zeta4 - 1 carries the spin's
+           shift SHyp (whose stiffness KyRp0 = Kyg0/(1 - eps_gamma) is 6.1's own camber
+           stiffness, not 5.2's PHY3 Ky0 + Fz (PVY3 + PVY4 dfz)) and -SVyg/Kya; the direction of
+           travel fades below VXLOW as in mf52_forces.c */
+        double vxlow = P(VXLOW) > 0.0 ? P(VXLOW) : 1.0;
+        double direction = fmax(-1.0, fmin(1.0, pt->vcx / vxlow));
+        double ky0 = cornering_stiffness(p, Fz, pt->Fz0p, 0.0, dpi);
+        mf52_zeta_lateral_shift(pt->ts, pt->R0, dfz, ky0, l->Kyg0, l->Kya, l->SVyg, direction, z);
+        l->SHy = (P(PHY1) + P(PHY2) * dfz) * P(LHY) +
+                 (l->Kya != 0.0 ? (l->Kyg0 * g - l->SVyg) / l->Kya : 0.0) * z->z[0] +
+                 z->z[4] - 1.0;
+    } else {
+        l->SHy = (P(PHY1) + P(PHY2) * dfz) * P(LHY) +
+                 (l->Kya != 0.0 ? (l->Kyg0 * g - l->SVyg) / l->Kya : 0.0);          /* 4.E27 */
+    }
     double ay = pt->alpha + l->SHy;                                                 /* 4.E20 */
     l->Ey = at_most_one((P(PEY1) + P(PEY2) * dfz) *
                         (1.0 + P(PEY5) * g * g - (P(PEY3) + P(PEY4) * g) * sgn(ay)) *
@@ -140,33 +162,48 @@ static void longitudinal_pure(const mf52_params *p, const mf52_point *pt, mf52_o
     o->Cx = P(PCX1) * P(LCX);                                                       /* 4.E11 */
     o->mux = (P(PDX1) + P(PDX2) * dfz) * (1.0 + P(PPX3) * dpi + P(PPX4) * dpi * dpi) *
              (1.0 - P(PDX3) * g * g) * pt->lmux;                                    /* 4.E13 */
-    o->Dx = o->mux * Fz;                                                            /* 4.E12 */
+    if (pt->ts) mf52_zeta_longitudinal(pt->ts, pt->R0, dfz, pt->kappa, pt->zeta);  /* zeta1 */
+    double zeta1 = pt->zeta->z[1];
+    o->Dx = o->mux * Fz * zeta1;                                                    /* 4.E12 */
     o->Ex = at_most_one((P(PEX1) + P(PEX2) * dfz + P(PEX3) * dfz * dfz) *
                         (1.0 - P(PEX4) * sgn(kx)) * P(LEX));                        /* 4.E14 */
     o->Kxk = slip_stiffness(p, Fz, dfz, dpi);                                       /* 4.E15 */
     o->Bx = mf52_stiffness_factor(o->Kxk, o->Cx, o->Dx);                            /* 4.E16 */
-    o->SVx = Fz * (P(PVX1) + P(PVX2) * dfz) * P(LVX) * pt->lmux;                    /* 4.E18 */
+    o->SVx = Fz * (P(PVX1) + P(PVX2) * dfz) * P(LVX) * pt->lmux * zeta1;            /* 4.E18 */
     o->Fx0 = mf52_sine_formula(o->Bx, o->Cx, o->Dx, o->Ex, kx) + o->SVx;            /* 4.E9 */
 }
 
 static void aligning_coefficients(const mf52_params *p, const mf52_point *pt, mf52_outputs *o)
 {
     double dfz = pt->dfz, Fz = pt->Fz, g = pt->gamma, dpi = pt->dpi;
+    mf52_zeta *z = pt->zeta;
+    if (pt->ts) {
+        /* zeta5, 6, 8 (book 4.91-4.102 with the 6.1 quantities): the bore torque
+           Mzp_inf = QCRP1 |muy| R0 Fz sqrt(Fz/Fz0') LMP (muy passed scaled by LMP, the only place
+           it enters), and the residual moment's camber stiffness at zero camber, the slope of
+           Dr's camber term below, Kzgr0 = Fz R0 (QDZ8 + QDZ9 dfz)(1 + PPZ2 dpi) LKZC (MFeval
+           has no pressure factor here; with it the spin moment follows the same Dr the file's
+           pressure gives, and at NOMPRES both agree) */
+        double kz = (1.0 + P(PPZ2) * dpi) * P(LKZC);
+        mf52_zeta_aligning(pt->ts, pt->R0, Fz, pt->Fz0p, dfz, o->muy * P(LMP), P(QDZ8) * kz,
+                           P(QDZ9) * kz, z);
+    }
     o->SHt = P(QHZ1) + P(QHZ2) * dfz + (P(QHZ3) + P(QHZ4) * dfz) * g;               /* 4.E35 */
     o->SHf = o->SHy + (o->Kya != 0.0 ? o->SVy / o->Kya : 0.0);                      /* 4.E38 */
     o->Bt = (P(QBZ1) + P(QBZ2) * dfz + P(QBZ3) * dfz * dfz) *
             (1.0 + P(QBZ4) * g + P(QBZ5) * fabs(g)) * pt->lkmuy;                    /* A58 */
     o->Ct = P(QCZ1);                                                                /* 4.E41 */
     o->Dt = Fz * (P(QDZ1) + P(QDZ2) * dfz) * (1.0 - P(PPZ1) * dpi) *
-            (1.0 + P(QDZ3) * g + P(QDZ4) * g * g) * (pt->R0 / pt->Fz0p) * P(LTR);   /* A60 */
+            (1.0 + P(QDZ3) * g + P(QDZ4) * g * g) * (pt->R0 / pt->Fz0p) * P(LTR) *
+            z->z[5];                                                                /* A60 */
     double at = pt->alpha + o->SHt;                                                 /* 4.E34 */
     o->Et = at_most_one((P(QEZ1) + P(QEZ2) * dfz + P(QEZ3) * dfz * dfz) *
                         (1.0 + (P(QEZ4) + P(QEZ5) * g) * (2.0 / pi) *
                                    atan(o->Bt * o->Ct * at)));                      /* 4.E44 */
-    o->Br = P(QBZ9) * pt->lkmuy + P(QBZ10) * o->By * o->Cy;                         /* 4.E45 */
-    o->Dr = Fz * ((P(QDZ6) + P(QDZ7) * dfz) * P(LRES) +
+    o->Br = (P(QBZ9) * pt->lkmuy + P(QBZ10) * o->By * o->Cy) * z->z[6];             /* 4.E45 */
+    o->Dr = Fz * ((P(QDZ6) + P(QDZ7) * dfz) * P(LRES) * z->z[2] +
                   ((P(QDZ8) + P(QDZ9) * dfz) * (1.0 + P(PPZ2) * dpi) +
-                   (P(QDZ10) + P(QDZ11) * dfz) * fabs(g)) * g * P(LKZC)) *
+                   (P(QDZ10) + P(QDZ11) * dfz) * fabs(g)) * g * P(LKZC) * z->z[0]) *
             pt->R0 * pt->lmuy;                                                      /* 4.E47 */
 }
 
@@ -175,9 +212,16 @@ static double trail_at(const mf52_outputs *o, double x, double cos_alpha)
     return o->Dt * mf52_cosine_formula(o->Bt, o->Ct, o->Et, x) * cos_alpha;         /* 4.E33 */
 }
 
-static double residual_at(const mf52_outputs *o, double x, double cos_alpha)
+/* 4.E36 with 4.E47: Mzr = (Dr cos(alpha) + zeta8 - 1) cos(Cr atan(Br x)), Cr = zeta7.  The spin
+ * moment zeta8 - 1 = Drp is outside the cos(alpha), as the book writes it (a tire turned at
+ * 90 deg of slip still has its bore torque); without turn slip the form of the MF 5.2 code. */
+static double residual_at(const mf52_point *pt, const mf52_outputs *o, double x,
+                          double cos_alpha, double Gyk)
 {
-    return o->Dr * cos_atan(o->Br * x) * cos_alpha;                                 /* 4.E36 */
+    if (!pt->ts) return o->Dr * cos_atan(o->Br * x) * cos_alpha;
+    double Cr = mf52_zeta7(pt->ts, pt->R0, Gyk, pt->zeta);
+    pt->zeta->z[7] = Cr;
+    return (o->Dr * cos_alpha + pt->zeta->Drp) * cos(Cr * atan(o->Br * x));
 }
 
 /* Combined slip, 4.E50-4.E67 (with the 6.x camber terms RBX3, RBY4). */
@@ -216,7 +260,7 @@ static void aligning_combined(const mf52_params *p, const mf52_point *pt, mf52_o
     o->s = pt->R0 * (P(SSZ1) + P(SSZ2) * (o->Fy / pt->Fz0) + (P(SSZ3) + P(SSZ4) * pt->dfz) *
                                                                  pt->gamma) * P(LS); /* A56 */
     o->t = trail_at(o, at_eq, cos_alpha) * P(LFZO);                                 /* 4.E73 */
-    o->Mzr = residual_at(o, ar_eq, cos_alpha);                                      /* 4.E75 */
+    o->Mzr = residual_at(pt, o, ar_eq, cos_alpha, o->Gyk);                       /* 4.E75 */
     o->Mz = -o->t * Fyp + o->Mzr + o->s * o->Fx;                                    /* 4.E71 */
 }
 
@@ -250,9 +294,15 @@ void mf61_forces(const mf52_params *p, const mf52_point *pt, double Vcx, int mod
 {
     longitudinal_pure(p, pt, o);
     lateral61 l, flat;
-    lateral_pure(p, pt, pt->gamma, &l);
-    if (pt->gamma != 0.0) lateral_pure(p, pt, 0.0, &flat);
-    else flat = l;
+    lateral_pure(p, pt, pt->gamma, pt->zeta, &l);
+    if (pt->gamma != 0.0) {
+        /* the force the trail multiplies: at zero inclination in the Magic Formula, with the
+           spin of the actual point (phi keeps its camber part); its zeta4 stays its own */
+        mf52_zeta zflat = *pt->zeta;
+        lateral_pure(p, pt, 0.0, &zflat, &flat);
+    } else {
+        flat = l;
+    }
     o->Kya = l.Kya;
     o->Kyg = l.Kyg0;
     o->Cy = l.Cy;
@@ -267,7 +317,7 @@ void mf61_forces(const mf52_params *p, const mf52_point *pt, double Vcx, int mod
 
     double cos_alpha = cos(pt->alpha);
     double t0 = trail_at(o, pt->alpha + o->SHt, cos_alpha);
-    double mzr0 = residual_at(o, pt->alpha + o->SHf, cos_alpha);
+    double mzr0 = residual_at(pt, o, pt->alpha + o->SHf, cos_alpha, 1.0);
     o->Mz0 = -t0 * flat.Fy0 + mzr0;                                                 /* 4.E31-32 */
     if (mode >= 4) {
         combined_weighting(p, pt, o);
