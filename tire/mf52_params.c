@@ -397,12 +397,7 @@ int mf52_load_teim(const teim_file *f, mf52_params *p, diag_list *d)
     if (!ok) return 1;
     if (!check_required(f, p, d)) return 1;
     if (p->mf6 && !read_pressure(f, p, d)) return 1;
-    if (p->fittyp == 62) {
-        const teim_key *k = teim_find_key(teim_find_block(f, "MODEL"), "FITTYP");
-        diag_warning(d, k->value.loc, "[MODEL] FITTYP 62: evaluated with the MF 6.1 equations "
-                     "(the forces and moments are the same); MF 6.2's loaded-radius and vertical "
-                     "model (Q_CAM*, Q_FCY2, iterative Rl) is not read, the 6.1 law is used");
-    }
+    /* FITTYP 62: the forces and moments are 6.1's; its vertical model is mf52_vertical.c's */
     p->combined_weighting = p->mf6; /* MF 6.x has no friction-ellipse alternative */
     for (size_t i = 0; i < sizeof combined_params / sizeof combined_params[0]; i++)
         if (p->present[combined_params[i]]) p->combined_weighting = 1;

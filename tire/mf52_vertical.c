@@ -17,10 +17,12 @@ static const teim_key *find_any(const teim_file *f, const char *name)
     return NULL;
 }
 
+/* The parameter id if the file gave it, else the key `alias` of any block (0 when absent);
+ * id = MF52_NPARAMS: only the alias (keys the parameter table does not hold). */
 static double with_alias(const teim_file *f, const mf52_params *p, mf52_param_id id,
                          const char *alias, diag_list *d, int *ok)
 {
-    if (p->present[id]) return p->v[id];
+    if (id < MF52_NPARAMS && p->present[id]) return p->v[id];
     const teim_key *k = find_any(f, alias);
     if (!k) return 0.0;
     if (!k->value.is_number) {
@@ -93,6 +95,38 @@ int mf52_vertical_load(const teim_file *f, const mf52_params *p, mf52_vertical *
     } else {
         v->qfz1 = c0;
     }
+    if (p->mf6) {
+        double q_re0 = 1.0;
+        const teim_key *k = find_any(f, "Q_RE0");
+        if (k && k->value.is_number) q_re0 = k->value.number;
+        else if (k) {
+            diag_error(d, k->value.loc, "Q_RE0: expected a number, found '%.40s'", k->value.text);
+            ok = 0;
+        }
+        if (!(q_re0 > 0.0)) {
+            diag_error(d, k ? k->value.loc : file_only, "[VERTICAL] Q_RE0 = %g: the free radius "
+                       "R0 Q_RE0 must be positive", q_re0);
+            ok = 0;
+        }
+        v->re0_offset = v->r0 * (q_re0 - 1.0);
+    }
+    if (p->fittyp == 62) {
+        v->mf62 = 1;
+        v->qfcy2 = with_alias(f, p, MF52_NPARAMS, "Q_FCY2", d, &ok);
+        v->qcam1 = with_alias(f, p, MF52_NPARAMS, "Q_CAM1", d, &ok);
+        v->qcam2 = with_alias(f, p, MF52_NPARAMS, "Q_CAM2", d, &ok);
+        v->qcam3 = with_alias(f, p, MF52_NPARAMS, "Q_CAM3", d, &ok);
+        v->qfys1 = with_alias(f, p, MF52_NPARAMS, "Q_FYS1", d, &ok);
+        v->qfys2 = with_alias(f, p, MF52_NPARAMS, "Q_FYS2", d, &ok);
+        v->qfys3 = with_alias(f, p, MF52_NPARAMS, "Q_FYS3", d, &ok);
+        v->rtw = (1.075 - 0.5 * P(ASPECT_RATIO)) * P(WIDTH);
+        if ((v->qcam1 != 0.0 || v->qcam2 != 0.0) && !(v->rtw > 0.0)) {
+            diag_error(d, file_only, "[DIMENSION] WIDTH = %g, ASPECT_RATIO = %g: the camber "
+                       "deflection of MF 6.2 (Q_CAM1, Q_CAM2) needs a positive tread width "
+                       "(1.075 - 0.5 ASPECT_RATIO) WIDTH", P(WIDTH), P(ASPECT_RATIO));
+            ok = 0;
+        }
+    }
     v->qfcg = with_alias(f, p, MF52_QFCG1, "QFCG", d, &ok);
     v->forces_in_load = v->qfcx != 0.0 || v->qfcy != 0.0;
     v->breff = P(BREFF);
@@ -140,9 +174,74 @@ int mf52_vertical_load(const teim_file *f, const mf52_params *p, mf52_vertical *
 
 double mf52_radius_growth(const mf52_vertical *v, double omega)
 {
-    if (v->qv1 == 0.0) return 0.0;
+    if (v->qv1 == 0.0) return v->re0_offset;
     double u = omega * v->r0 / v->v0;
-    return v->qv1 * v->r0 * u * u;
+    return v->qv1 * v->r0 * u * u + v->re0_offset;
+}
+
+/* MF 6.2: the extra deflection of a cambered tire, rho_zg of the header. */
+static double camber_deflection(const mf52_vertical *v, double rl, double rw, double rho,
+                                double gamma)
+{
+    double den = v->qcam1 * rw + v->qcam2 * rw * rw, lean = 0.0;
+    if (den != 0.0) {
+        double r = (v->qcam1 * rl + v->qcam2 * rl * rl) / den;
+        lean = r * r * (v->rtw / 8.0) * fabs(tan(gamma));
+    }
+    return lean - v->qcam3 * rho * fabs(gamma);
+}
+
+double mf52_vertical_elastic(const mf52_vertical *v, double rho, double omega, double fx,
+                             double fy, double gamma)
+{
+    if (!v->mf62) return mf52_load_factor(v, omega, fx, fy, gamma) * mf52_elastic_load(v, rho);
+    double rho_fr = rho > 0.0 ? rho : 0.0;
+    double rw = v->r0 + mf52_radius_growth(v, omega), rl = rw - rho_fr;
+    double rho_z = rho_fr + camber_deflection(v, rl, rw, rho_fr, gamma);
+    if (!(rho_z > 0.0)) return 0.0;
+    double q = rl / rw;
+    double sfyg = (v->qfys1 + v->qfys2 * q + v->qfys3 * q * q) * gamma;
+    double fy_eff = pow(rho_z / v->r0, v->qfcy2) * (fy - sfyg);
+    return mf52_load_factor(v, omega, fx, fy_eff, gamma) * mf52_elastic_load(v, rho_z);
+}
+
+double mf52_vertical_deflection(const mf52_vertical *v, double fz, double omega, double fx,
+                                double fy, double gamma)
+{
+    if (!v->mf62) return mf52_deflection_at_load(v, fz, mf52_load_factor(v, omega, fx, fy, gamma));
+    if (!(fz > 0.0)) return 0.0;
+    /* bracket from the 6.1 deflection, then regula falsi (Illinois): Fz(rho) rises with rho
+       for any sensible file, the bracket keeps it safe where it does not */
+    double guess = mf52_deflection_at_load(v, fz, mf52_load_factor(v, omega, fx, fy, gamma));
+    if (!(guess > 0.0)) guess = fz / (v->qfz1 * v->fz0 / v->r0 * v->lcz);
+    double lo = 0.0, flo = -fz, hi = guess, fhi = mf52_vertical_elastic(v, hi, omega, fx, fy, gamma) - fz;
+    if (fabs(fhi) <= 1e-13 * fz) return guess; /* the 6.2 terms are idle here: 6.1's root */
+    for (int i = 0; i < 60 && !(fhi >= 0.0); i++) {
+        lo = hi;
+        flo = fhi;
+        hi *= 2.0;
+        fhi = mf52_vertical_elastic(v, hi, omega, fx, fy, gamma) - fz;
+    }
+    if (!(fhi >= 0.0)) return NAN;
+    int side = 0;
+    double x = hi;
+    for (int i = 0; i < 200; i++) {
+        x = (lo * fhi - hi * flo) / (fhi - flo);
+        double fx_ = mf52_vertical_elastic(v, x, omega, fx, fy, gamma) - fz;
+        if (fabs(fx_) <= 1e-13 * fz || hi - lo <= 1e-15 * v->r0) break;
+        if (fx_ > 0.0) {
+            hi = x;
+            fhi = fx_;
+            if (side == 1) flo *= 0.5;
+            side = 1;
+        } else {
+            lo = x;
+            flo = fx_;
+            if (side == -1) fhi *= 0.5;
+            side = -1;
+        }
+    }
+    return x;
 }
 
 double mf52_load_factor(const mf52_vertical *v, double omega, double fx, double fy, double gamma)

@@ -44,9 +44,25 @@
  *                win when both are given); Q_FZ1 (absent) = sqrt((Cz R0/Fz0)^2 - 4 Q_FZ2); the
  *                stiffness at the file's INFLPRES is Cz (1 + PFZ1 dpi), folded into lcz so it
  *                scales Fe and rho_Fz0 of Re alike (tire-models.md §3.8, MFeval
- *                calculateRhoRl61).  Not read: Q_RE0 (taken as 1), MF 6.2's iterative loaded
- *                radius with Q_CAM*, Q_FCY2 (a 6.2 file gets the 6.1 law), the contact-patch
- *                Q_RA*, Q_RB* and the [STRUCTURAL] stiffnesses. */
+ *                calculateRhoRl61).  The free radius is R_omega = R0 (Q_RE0 + Q_V1 (Omega
+ *                R0/V0)^2) (MFeval calculateRe; Q_RE0 = 1 when absent): R0 (Q_RE0 - 1) is added
+ *                to the growth, so loaded radius, deflection and Re all start from it.
+ *   MF 6.2 files (FITTYP 62; the MF-Tyre/MF-Swift 6.2 equation manual as MFeval's calculateFz62
+ *                writes it) add camber and the lateral force's camber shift to the load law, at
+ *                the free-rolling deflection rho (rho_zfr) and loaded radius Rl = R_omega - rho:
+ *                  rho_zg = ((Q_CAM1 Rl + Q_CAM2 Rl^2)/(Q_CAM1 R_omega + Q_CAM2 R_omega^2))^2
+ *                           (rtw/8) |tan gamma| - Q_CAM3 rho |gamma|,
+ *                           rtw = (1.075 - 0.5 ASPECT_RATIO) WIDTH   (the manual writes both
+ *                           brackets times gamma, which cancels; 0 when Q_CAM1 = Q_CAM2 = 0)
+ *                  rho_z  = rho + rho_zg                          (the deflection that carries load)
+ *                  Sfyg   = (Q_FYS1 + Q_FYS2 Rl/R_omega + Q_FYS3 (Rl/R_omega)^2) gamma
+ *                  Fz     = S(Fx, Fy') Fe(rho_z),  Fy' = (rho_z/R0)^Q_FCY2 (Fy - Sfyg)
+ *                with S and Fe the 6.1 law above; with Q_FCY2, Q_CAM1-3, Q_FYS1-3 zero every
+ *                step is exact (x + 0, 1 * x), so a 6.2 file gives the 6.1 (and MF 5.2) numbers
+ *                bit for bit.  With a load given the deflection is found by a bracketed secant
+ *                (regula falsi, Illinois) on Fz(rho), not in closed form.
+ *                Not read: 6.1's Q_CAM, the contact-patch Q_RA*, Q_RB*, BOTTOM_OFFST and
+ *                BOTTOM_STIFF (the rim is [BOTTOMING_CURVE]'s). */
 #ifndef ADMRUN_TIRE_MF52_VERTICAL_H
 #define ADMRUN_TIRE_MF52_VERTICAL_H
 
@@ -63,6 +79,9 @@ typedef struct mf52_vertical {
     double breff, dreff, freff, rho_fz0;
     double bottoming_radius, rim_width;
     int forces_in_load;        /* QFCX1 or QFCY1 non-zero: Fz depends on Fx, Fy */
+    double re0_offset;         /* MF 6.x R0 (Q_RE0 - 1): the free radius is R0 Q_RE0 (0 else) */
+    int mf62;                  /* FITTYP 62: the 6.2 load law below */
+    double qfcy2, qcam1, qcam2, qcam3, qfys1, qfys2, qfys3, rtw;
     tire_load_curve load_curve, bottoming_curve;
 } mf52_vertical;
 
@@ -81,6 +100,14 @@ double mf52_load_factor(const mf52_vertical *v, double omega, double fx, double 
 double mf52_elastic_load(const mf52_vertical *v, double rho);
 /* The deflection rho >= 0 with S * Fe(rho) = fz (0 for fz <= 0). */
 double mf52_deflection_at_load(const mf52_vertical *v, double fz, double S);
+/* The elastic load (no damping, no rim) at the free-rolling deflection rho (with the spin
+ * growth) for the in-plane forces fx, fy and inclination gamma: S Fe(rho), or MF 6.2's law. */
+double mf52_vertical_elastic(const mf52_vertical *v, double rho, double omega, double fx,
+                             double fy, double gamma);
+/* The deflection rho >= 0 with mf52_vertical_elastic(rho, ...) = fz (0 for fz <= 0; NaN when no
+ * deflection carries it). */
+double mf52_vertical_deflection(const mf52_vertical *v, double fz, double omega, double fx,
+                                double fy, double gamma);
 /* Re at deflection rho and spin omega (eq. 11-14). */
 double mf52_effective_radius(const mf52_vertical *v, double rho, double omega);
 /* The rim's load and its lateral offset (m, from the wheel plane, >= 0) at the geometric

@@ -198,8 +198,8 @@ static void magic_formula(const pac_model *m, const tire_input *in, int use_mode
 static double sidewall_load(const mf52_vertical *v, const tire_input *in, double fx, double fy)
 {
     double rho = in->rho + mf52_radius_growth(v, in->omega);
-    double fe = mf52_elastic_load(v, rho), damping = rho > 0.0 ? v->kz * in->rho_dot : 0.0;
-    double fz = mf52_load_factor(v, in->omega, fx, fy, in->gamma) * fe + damping;
+    double damping = rho > 0.0 ? v->kz * in->rho_dot : 0.0;
+    double fz = mf52_vertical_elastic(v, rho, in->omega, fx, fy, in->gamma) + damping;
     return fz > 0.0 ? fz : 0.0;
 }
 
@@ -217,8 +217,7 @@ static int pac_steady(const void *mv, const tire_input *in, tire_output *out)
     if (in->vertical == TIRE_FZ_GIVEN) {
         fz = in->fz > 0.0 ? in->fz : 0.0;
         magic_formula(m, in, use_mode, fz, &y);
-        double S = mf52_load_factor(v, in->omega, y.Fx, y.Fy, in->gamma);
-        rho = mf52_deflection_at_load(v, fz, S);
+        rho = mf52_vertical_deflection(v, fz, in->omega, y.Fx, y.Fy, in->gamma);
     } else {
         rho = in->rho + growth;
         double pen = in->rho;

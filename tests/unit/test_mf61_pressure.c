@@ -486,14 +486,15 @@ static void test_bad_input(const char *text)
         diag_free(&d);
         free(t);
     }
-    /* FITTYP 62: the same equations, one warning that 6.2's vertical model is not read */
+    /* FITTYP 62: the same force equations, no warning (6.2's vertical model is read:
+       tests/unit/test_mf62_vertical.c) */
     {
         char *t = set_key(text, "FITTYP", "62");
         mf52_params p62, p61;
         diag_list d;
         diag_init(&d, NULL);
         CHECK(t && load_text("mf62.tir", t, &p62, &d) == 0);
-        CHECK(d.errors == 0 && d.warnings == 1 && d.count == 1 && strstr(d.items[0].text, "FITTYP 62"));
+        CHECK(d.errors == 0 && d.warnings == 0);
         CHECK(load_quiet("mf61.tir", text, &p61));
         CHECK(p62.mf6 && p62.fittyp == 62);
         mf52_outputs a = eval(&p62, 3000, -0.12, 0.04, 0.03, 0.0, 4), b = eval(&p61, 3000, -0.12, 0.04, 0.03, 0.0, 4);
