@@ -172,6 +172,15 @@ int mf52_vertical_load(const teim_file *f, const mf52_params *p, mf52_vertical *
     return 0;
 }
 
+int mf52_vertical_at_pressure(mf52_vertical *v, const mf52_params *p, double dpi)
+{
+    double factor = 1.0 + P(PFZ1) * dpi;
+    if (!p->mf6 || !(factor > 0.0)) return p->mf6 ? -1 : 0;
+    v->lcz = P(LCZ) * factor; /* the same product mf52_vertical_load forms */
+    v->rho_fz0 = v->fz0 / (v->qfz1 * v->fz0 / v->r0 * v->lcz);
+    return 0;
+}
+
 double mf52_radius_growth(const mf52_vertical *v, double omega)
 {
     if (v->qv1 == 0.0) return v->re0_offset;

@@ -91,6 +91,10 @@ typedef struct mf52_vertical {
 int mf52_vertical_load(const teim_file *f, const mf52_params *p, mf52_vertical *v, diag_list *d);
 void mf52_vertical_free(mf52_vertical *v);
 
+/* MF 6.x: v at the pressure increment dpi instead of the file's (the stiffness factor
+ * 1 + PFZ1 dpi re-applied to LCZ and rho_Fz0).  -1 (v untouched) when the factor is not
+ * positive. */
+int mf52_vertical_at_pressure(mf52_vertical *v, const mf52_params *p, double dpi);
 /* QV1 R0 (Omega R0/V0)^2: the growth of the free radius with the spin. */
 double mf52_radius_growth(const mf52_vertical *v, double omega);
 /* S of eq. 8 (speed, force and camber factor of the stiffness). */

@@ -18,6 +18,8 @@
  *    from its slip and carcass stiffnesses (|Kxk/Cx|, |Kya/Cy|, [STRUCTURAL]) instead of
  *    PTX/PTY.  An override outside 0..5, 10..15, 20..25 (either sign)
  *    cannot be evaluated: -1;
+ *  - pressure: an MF 6.x tire runs at in->pressure when it is positive (limited to PRESMIN..
+ *    PRESMAX), else at the file's INFLPRES: forces, relaxation lengths and vertical stiffness;
  *  - online scaling: the [SCALING_COEFFICIENTS] factors (except LCZ, which the vertical model
  *    takes at load) can follow a VARIABLE (tire/sti_scaling.c): the steady evaluation then runs
  *    on a copy of the parameters with those factors multiplied by the VARIABLEs' values;
@@ -43,6 +45,7 @@
 
 #include "tire/mf52_contact_mass.h"
 #include "tire/mf52_forces.h"
+#include "tire/mf52_internal.h"
 #include "tire/mf52_transient.h"
 #include "tire/mf52_turn_slip.h"
 #include "tire/mf52_vertical.h"
@@ -149,11 +152,19 @@ static int pac_nstates(const void *mv)
  * tables are shared, read-only. */
 static const pac_model *scaled_model(const pac_model *m, const tire_input *in, pac_model *scaled)
 {
-    if (in->nscale <= 0) return m;
+    int pressure = m->p.mf6 && in->pressure > 0.0;
+    if (in->nscale <= 0 && !pressure) return m;
     *scaled = *m;
     for (int i = 0; i < in->nscale; i++)
         if (in->scale_index[i] >= 0 && in->scale_index[i] < MF52_NPARAMS)
             scaled->p.v[in->scale_index[i]] *= in->scale_value[i];
+    if (pressure) {
+        /* MF 6.x at the caller's inflation pressure: the steady equations take it from the
+           inputs (mf52_inputs.pressure), the relaxation lengths from p.dpi, the vertical
+           stiffness from v (a pressure whose 1 + PFZ1 dpi is not positive keeps the file's) */
+        scaled->p.dpi = mf61_pressure_increment(&m->p, in->pressure);
+        mf52_vertical_at_pressure(&scaled->v, &scaled->p, scaled->p.dpi);
+    }
     return scaled;
 }
 
@@ -185,6 +196,7 @@ static void magic_formula(const pac_model *m, const tire_input *in, int use_mode
     x.Vcx = in->vcx;
     x.phit = in->phit;
     x.mu_road = in->mu_road;
+    x.pressure = in->pressure;
     x.mount = in->side == TIRE_SIDE_RIGHT ? MF52_MOUNT_RIGHT : MF52_MOUNT_LEFT;
     x.override_use_mode = 1;
     x.use_mode = use_mode;

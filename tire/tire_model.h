@@ -89,6 +89,8 @@ typedef struct tire_input {
     double vsx, vsy;  /* m/s, slip velocities of the contact point in W */
     double omega;     /* rad/s, wheel spin about the spin axis (> 0 rolling forward) */
     double mu_road;   /* road friction scaling (the road's MU; 1 = the file's friction) */
+    double pressure;  /* Pa, inflation pressure of a model with pressure terms (MF 6.x);
+                         0 (zero-initialised): the property file's own (INFLPRES) */
     double time;      /* s, simulation time (start-up smoothing); INFINITY = none */
     tire_side side;   /* the side the tire is mounted on */
     int use_mode;     /* the USE_MODE to apply; TIRE_USE_MODE_FILE = the file's own */

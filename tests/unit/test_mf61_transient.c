@@ -15,7 +15,9 @@
  *    deflection is the closed form (1 - 1/e) sigma_alpha tan(alpha) of the first-order lag, and
  *    Fy has made 1 - 1/e of its way from the undeflected tire's Fy to the steady Fy (5 %);
  *  - bad input: USE_MODE 14 without LATERAL_STIFFNESS is an error naming the file and the key;
- *    USE_MODE 11 (Fx only) does not need it. */
+ *    USE_MODE 11 (Fx only) does not need it;
+ *  - the pressure as an input (tire_input.pressure) gives bit for bit what the file written at
+ *    that INFLPRES gives (second method: the load-time path). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -238,6 +240,55 @@ static void test_bad_input(const char *text)
     free(tneg);
 }
 
+/* The inflation pressure as an input: the file at INFLPRES 2.6 bar run at 2.0 bar through
+ * tire_input.pressure gives what the same file written with INFLPRES = 2.0 bar gives (forces,
+ * load from a penetration, loaded and rolling radius, string rates), and differs from 2.6 bar. */
+static void test_pressure_input(const char *text)
+{
+    char *t2 = set_key(text, "INFLPRES", "200000");
+    CHECK(t2 != NULL);
+    if (!t2) return;
+    diag_list d;
+    diag_init(&d, NULL);
+    teim_file *fa = teim_read_buffer("p26.tir", text, strlen(text), &d);
+    teim_file *fb = teim_read_buffer("p20.tir", t2, strlen(t2), &d);
+    tire_instance a = {0}, b = {0};
+    int ok = fa && fb && tire_instance_load(fa, &d, &a) == 0 && tire_instance_load(fb, &d, &b) == 0;
+    CHECK(ok && d.errors == 0);
+    if (ok) {
+        int same = 1, differs = 1;
+        for (int vert = 0; vert < 2; vert++) {
+            tire_input in = rig_input(4200.0, 17.0, -0.5, 0.6);
+            in.gamma = 0.03;
+            in.vertical = vert ? TIRE_FZ_GIVEN : TIRE_FZ_FROM_PENETRATION;
+            in.rho = 0.021;
+            in.rho_dot = 0.05;
+            tire_input at20 = in;
+            at20.pressure = 200000.0;
+            double s[2] = {0.003, -0.004}, da[2], db[2], d26[2];
+            tire_output oa, ob, o26;
+            a.ops->eval_transient(a.model, &at20, s, &oa, da);
+            b.ops->eval_transient(b.model, &in, s, &ob, db);
+            a.ops->eval_transient(a.model, &in, s, &o26, d26);
+            same = same && oa.fx == ob.fx && oa.fy == ob.fy && oa.fz == ob.fz && oa.mz == ob.mz &&
+                   oa.my == ob.my && oa.rl == ob.rl && oa.re == ob.re && da[0] == db[0] && da[1] == db[1];
+            differs = differs && fabs(o26.fy / oa.fy - 1) > 1e-3 && fabs(d26[1] / da[1] - 1) > 1e-3 &&
+                      (vert || fabs(o26.fz / oa.fz - 1) > 1e-3);
+            if (vert == 0)
+                printf("2.0 bar: Fz %.3f N, Fy %.3f N; 2.6 bar: Fz %.3f N, Fy %.3f N\n", oa.fz, oa.fy,
+                       o26.fz, o26.fy);
+        }
+        CHECK(same);
+        CHECK(differs);
+    }
+    if (a.ops) tire_instance_free(&a);
+    if (b.ops) tire_instance_free(&b);
+    teim_free(fa);
+    teim_free(fb);
+    diag_free(&d);
+    free(t2);
+}
+
 int main(void)
 {
     char *text = read_text(tir_rel);
@@ -260,6 +311,7 @@ int main(void)
     }
     diag_free(&d);
     test_bad_input(text);
+    test_pressure_input(text);
     free(text);
     return check_finish("mf61_transient");
 }
