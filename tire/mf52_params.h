@@ -226,6 +226,7 @@
     X(PRESMAX, "INFLATION_PRESSURE_RANGE", 1e300, "pressure")                       \
     X(LKYC, "SCALING_COEFFICIENTS", 1.0, NULL)                                      \
     X(LKZC, "SCALING_COEFFICIENTS", 1.0, NULL)                                      \
+    X(LMP, "SCALING_COEFFICIENTS", 1.0, NULL)                                       \
     X(PPX1, "LONGITUDINAL_COEFFICIENTS", 0.0, NULL)                                 \
     X(PPX2, "LONGITUDINAL_COEFFICIENTS", 0.0, NULL)                                 \
     X(PPX3, "LONGITUDINAL_COEFFICIENTS", 0.0, NULL)                                 \
@@ -255,7 +256,17 @@
     X(PCY2, "LATERAL_COEFFICIENTS", 0.0, NULL)                                      \
     X(PTY3, "LATERAL_COEFFICIENTS", 0.0, NULL)                                      \
     X(LCC, "SCALING_COEFFICIENTS", 1.0, NULL)                                       \
-    X(LEC, "SCALING_COEFFICIENTS", 1.0, NULL)
+    X(LEC, "SCALING_COEFFICIENTS", 1.0, NULL)                                       \
+    /* MF 6.x relaxation lengths (USE_MODE 11-15): sigma = |K/C| with the carcass         \
+       stiffnesses C at the load and pressure (tire/mf52_transient.h) */                  \
+    X(LONGITUDINAL_STIFFNESS, "STRUCTURAL", 0.0, "force/length")                    \
+    X(LATERAL_STIFFNESS, "STRUCTURAL", 0.0, "force/length")                         \
+    X(PCFX1, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFX2, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFX3, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFY1, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFY2, "STRUCTURAL", 0.0, NULL)                                               \
+    X(PCFY3, "STRUCTURAL", 0.0, NULL)
 
 #define MF52_ENUM_ENTRY_(name, block, def, dims) MF52_##name,
 typedef enum mf52_param_id { MF52_PARAMETER_TABLE(MF52_ENUM_ENTRY_) MF52_NPARAMS } mf52_param_id;

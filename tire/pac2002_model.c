@@ -14,10 +14,12 @@
  *    (tire/mf52_contact_mass.h), 9 states on the tire's DIFFs, evaluated by pac_transient as the
  *    steady-state model at the contact body's slips plus the carcass.  11-15: the stretched-string
  *    relaxation (tire/mf52_transient.h), two states (the string deflections u, v on the ARRAY's
- *    two DIFFs), kappa and alpha replaced by the lagged slips; an MF 6.x file's 11-15 (relaxation
- *    lengths from the carcass stiffnesses, not PTX/PTY) are evaluated as their steady mode and
- *    the load says so once per tire.  An override outside 0..5, 10..15, 20..25 (either sign)
+ *    two DIFFs), kappa and alpha replaced by the lagged slips; an MF 6.x file's lengths come
+ *    from its slip and carcass stiffnesses (|Kxk/Cx|, |Kya/Cy|, [STRUCTURAL]) instead of
+ *    PTX/PTY.  An override outside 0..5, 10..15, 20..25 (either sign)
  *    cannot be evaluated: -1;
+ *  - pressure: an MF 6.x tire runs at in->pressure when it is positive (limited to PRESMIN..
+ *    PRESMAX), else at the file's INFLPRES: forces, relaxation lengths and vertical stiffness;
  *  - online scaling: the [SCALING_COEFFICIENTS] factors (except LCZ, which the vertical model
  *    takes at load) can follow a VARIABLE (tire/sti_scaling.c): the steady evaluation then runs
  *    on a copy of the parameters with those factors multiplied by the VARIABLEs' values;
@@ -43,6 +45,7 @@
 
 #include "tire/mf52_contact_mass.h"
 #include "tire/mf52_forces.h"
+#include "tire/mf52_internal.h"
 #include "tire/mf52_transient.h"
 #include "tire/mf52_turn_slip.h"
 #include "tire/mf52_vertical.h"
@@ -134,15 +137,6 @@ static void *pac_load(const teim_file *f, diag_list *d)
         return NULL;
     }
     m->contact_mass = a >= 20;
-    if (a >= 10 && a < 20 && m->p.mf6) {
-        const teim_key *k = teim_find_key(teim_find_block(f, "MODEL"), "USE_MODE");
-        src_loc loc = {f->nblocks > 0 ? f->blocks[0].loc.file : f->name, 0, 0};
-        diag_warning(d, k ? k->value.loc : loc,
-                     "[MODEL] USE_MODE %d: the %s transient behaviour is not modelled yet; this "
-                     "tire is evaluated in steady state as USE_MODE %d", m->p.use_mode,
-                     "MF 6.x relaxation (from the carcass stiffnesses)",
-                     (m->p.use_mode < 0 ? -1 : 1) * (a % 10));
-    }
     return m;
 }
 
@@ -150,7 +144,7 @@ static int pac_nstates(const void *mv)
 {
     const pac_model *m = mv;
     if (m->contact_mass) return MF52_CM_NSTATES;
-    return !m->p.mf6 && mf52_is_string_mode(m->p.use_mode) ? MF52_STRING_NSTATES : 0;
+    return mf52_is_string_mode(m->p.use_mode) ? MF52_STRING_NSTATES : 0;
 }
 
 /* The model the evaluation runs on: m itself, or (online scaling) a copy in *scaled with the
@@ -158,11 +152,19 @@ static int pac_nstates(const void *mv)
  * tables are shared, read-only. */
 static const pac_model *scaled_model(const pac_model *m, const tire_input *in, pac_model *scaled)
 {
-    if (in->nscale <= 0) return m;
+    int pressure = m->p.mf6 && in->pressure > 0.0;
+    if (in->nscale <= 0 && !pressure) return m;
     *scaled = *m;
     for (int i = 0; i < in->nscale; i++)
         if (in->scale_index[i] >= 0 && in->scale_index[i] < MF52_NPARAMS)
             scaled->p.v[in->scale_index[i]] *= in->scale_value[i];
+    if (pressure) {
+        /* MF 6.x at the caller's inflation pressure: the steady equations take it from the
+           inputs (mf52_inputs.pressure), the relaxation lengths from p.dpi, the vertical
+           stiffness from v (a pressure whose 1 + PFZ1 dpi is not positive keeps the file's) */
+        scaled->p.dpi = mf61_pressure_increment(&m->p, in->pressure);
+        mf52_vertical_at_pressure(&scaled->v, &scaled->p, scaled->p.dpi);
+    }
     return scaled;
 }
 
@@ -194,6 +196,7 @@ static void magic_formula(const pac_model *m, const tire_input *in, int use_mode
     x.Vcx = in->vcx;
     x.phit = in->phit;
     x.mu_road = in->mu_road;
+    x.pressure = in->pressure;
     x.mount = in->side == TIRE_SIDE_RIGHT ? MF52_MOUNT_RIGHT : MF52_MOUNT_LEFT;
     x.override_use_mode = 1;
     x.use_mode = use_mode;
@@ -207,8 +210,8 @@ static void magic_formula(const pac_model *m, const tire_input *in, int use_mode
 static double sidewall_load(const mf52_vertical *v, const tire_input *in, double fx, double fy)
 {
     double rho = in->rho + mf52_radius_growth(v, in->omega);
-    double fe = mf52_elastic_load(v, rho), damping = rho > 0.0 ? v->kz * in->rho_dot : 0.0;
-    double fz = mf52_load_factor(v, in->omega, fx, fy, in->gamma) * fe + damping;
+    double damping = rho > 0.0 ? v->kz * in->rho_dot : 0.0;
+    double fz = mf52_vertical_elastic(v, rho, in->omega, fx, fy, in->gamma) + damping;
     return fz > 0.0 ? fz : 0.0;
 }
 
@@ -226,8 +229,7 @@ static int pac_steady(const void *mv, const tire_input *in, tire_output *out)
     if (in->vertical == TIRE_FZ_GIVEN) {
         fz = in->fz > 0.0 ? in->fz : 0.0;
         magic_formula(m, in, use_mode, fz, &y);
-        double S = mf52_load_factor(v, in->omega, y.Fx, y.Fy, in->gamma);
-        rho = mf52_deflection_at_load(v, fz, S);
+        rho = mf52_vertical_deflection(v, fz, in->omega, y.Fx, y.Fy, in->gamma);
     } else {
         rho = in->rho + growth;
         double pen = in->rho;
