@@ -329,6 +329,8 @@ int acf_run_file(const char *acf_path, const acf_options *opt)
         sim_session_stats(in.s, &st);
         fprintf(in.log, "admrun: run ended at t = %g: %ld steps, %ld residual evaluations, %ld Jacobians; "
                 "wrote %s.{csv,req,res,out,msg}\n", st.t_reached, st.steps, st.resevals, st.jacevals, in.prefix);
+        fprintf(in.log, "admrun: integrator: %ld Newton iterations, %ld Newton convergence failures, "
+                "%ld error test failures\n", st.nliters, st.convfails, st.errfails);
         phase_timers_print(in.log);
     } else if (rc && in.of) {
         fprintf(stderr, "admrun: the output written so far is kept in %s.{csv,req,res,out,msg}\n", in.prefix);

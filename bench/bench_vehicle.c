@@ -5,7 +5,8 @@
  * second and per CPU second), the integrator's steps, residual evaluations and Jacobians as
  * admrun reports them, the share of the child's wall time spent in the tires, the Jacobian fill
  * (tires excluded) and KLU as admrun's phase timers report them (solver/phase_timers.h), the
- * rest, and the child's peak resident memory (getrusage ru_maxrss of that child alone).
+ * rest, the child's peak resident memory (getrusage ru_maxrss of that child alone), and under
+ * each run IDA's Newton iterations, Newton convergence failures and error test failures.
  *
  * With --all it then runs, each as its own child so that its peak memory is its own, the
  * PAC2002 evaluation rate (bench_mf52) and the N-pendulum chain (bench_chain) for N = 10, 100,
@@ -135,7 +136,7 @@ int main(int argc, char **argv)
         char *av[] = { (char *)admrun, (char *)acf, "-o", outdir, NULL };
         child_run c = run_child(av, logpath);
         if (!c.ok) return 1;
-        long steps = -1, res = -1, jac = -1;
+        long steps = -1, res = -1, jac = -1, newton = -1, convfails = -1, errfails = -1;
         double tires = -1, jfill = -1, klu = -1;
         FILE *lf = fopen(logpath, "r");
         char line[4096];
@@ -143,6 +144,10 @@ int main(int argc, char **argv)
             const char *p = strstr(line, "run ended at t =");
             if (p && (p = strchr(p, ':')))
                 sscanf(p + 1, " %ld steps, %ld residual evaluations, %ld Jacobians", &steps, &res, &jac);
+            p = strstr(line, "admrun: integrator:");
+            if (p)
+                sscanf(p, "admrun: integrator: %ld Newton iterations, %ld Newton convergence failures, %ld error",
+                       &newton, &convfails, &errfails);
             p = strstr(line, "time in tires");
             if (p) sscanf(p, "time in tires %lf s, Jacobian fill %lf s (tires excluded), KLU %lf s", &tires, &jfill, &klu);
         }
@@ -151,6 +156,8 @@ int main(int argc, char **argv)
         printf("%4d %8.3f %8.3f %8.2f %8.2f %6ld %9ld %9ld %5.1f%% %5.1f%% %5.1f%% %5.1f%% %7.1f\n", r + 1, c.wall,
                c.cpu, simulated / c.wall, simulated / c.cpu, steps, res, jac, pc * tires, pc * jfill, pc * klu,
                pc * (c.wall - tires - jfill - klu), c.peak_mb);
+        printf("     Newton iterations %ld, Newton convergence failures %ld, error test failures %ld\n", newton,
+               convfails, errfails);
         fflush(stdout);
     }
     if (all) run_others(argv[0], outdir);
