@@ -317,6 +317,14 @@ void dae_state_kinematics(dae_data *d, double t, const double *y, const double *
         }
         if (s->nq) {
             for (int k = 0; k < 4; k++) p->q[k] = y[s->pos + 3 + k];
+            /* Every force and constraint sees the rotation of q/|q|, never the length of q: the
+               integrator's predictor extrapolates the quaternion of a fast-spinning body along
+               its tangent, off the unit sphere by (ωh)²/8 (0.1 % for a wheel at 73 rad/s and
+               h = 1 ms), and the quadratic A(q) would scale the body-axis components of the
+               wheel's large tire and bearing moments by that much.  The Newton correction of
+               |q| then left a second-order defect in those rows that stalled the iteration even
+               with a fresh matrix (bench/README.md).  |q| itself is held by its norm row. */
+            quat_normalize(p->q);
             for (int k = 0; k < 3; k++) {
                 tw->w[k] = y[s->vel + 3 + k];
                 acc[3 + k] = yp ? yp[s->vel + 3 + k] : 0.0;
