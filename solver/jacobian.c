@@ -1,5 +1,32 @@
 /* Sparsity pattern, colouring and finite-difference fill of the Newton matrix (see
- * solver/jacobian.h). */
+ * solver/jacobian.h).
+ *
+ * Design of the fill.  A plain colouring gives two columns one residual evaluation only when no
+ * row holds both; on a vehicle the chassis rows hold the columns of every body joined to it by
+ * a bushing, a spring or a joint, and of their multipliers, so the lane-change deck needed 151
+ * colours for 364 unknowns, i.e. 151 residuals per Jacobian.  But a body row is a sum of
+ * shares: the body's own terms, one per force element acting on it, one per constraint row on
+ * it (solver/residual_split.h).  Each share depends only on the columns of its own element (a
+ * bushing: the 26 of its two bodies), so the colouring is done on an element-expanded pattern
+ * in which every share is a virtual row of its own (solver/jacobian_split.c): two columns that
+ * reach the chassis only through different elements may share a colour.  While the Jacobian's
+ * residuals run, the residual records each share separately (into a buffer allocated here, no
+ * allocation in the residual), and each entry is the difference of the shares its column
+ * reaches, summed (the formula in jacobian.h).  The values equal the plain column-by-column
+ * differences to rounding (tests/unit/test_jacobian_split.c); they are a little more exact,
+ * since no whole-row difference (with the rounding of m g and the largest forces) enters.  On
+ * the lane change this gives 39 colours (the widest share is the anti-roll bar, whose
+ * expression reads three bodies: 39 columns, so no colouring of this pattern can use fewer),
+ * 40 residuals per Jacobian with the one at the base point that records the unperturbed shares.
+ * In a colour's residual the constraints and force elements that see no perturbed column take
+ * their base-point values back instead of being evaluated again (bit for bit the same numbers).
+ *
+ * Considered and not done: writing the multiplier columns (λ, μ, quaternion norm) analytically
+ * from G and Φ_q.  With the split they already share colours with body columns (a multiplier
+ * column reaches only its constraint's pieces), so it would save no residual; it only paid
+ * (151 -> 132) against the plain colouring.  The plain colouring stays (jac->ncolors): the static
+ * analysis (solver/static.c) differences with it, and it is used when splitting does not save
+ * residuals. */
 #include "solver/jacobian.h"
 
 #include <float.h>
@@ -464,6 +491,7 @@ int dae_jac_init(dae_jac *jac, const dae_data *d)
     jac->r1 = malloc(sizeof(double) * (size_t)n);
     jac->hcol = malloc(sizeof(double) * (size_t)n);
     if (!jac->y1 || !jac->yp1 || !jac->r1 || !jac->hcol) goto done;
+    if (dae_jac_split_init(jac, d, xs_start, xs_rows)) goto done;
     rc = 0;
 done:
     free(cpairs.v); free(fpairs.v); free(incid.v); free(cols.v);
@@ -480,6 +508,7 @@ void dae_jac_free(dae_jac *jac)
 {
     free(jac->colptr); free(jac->rowind); free(jac->color_start); free(jac->color_cols);
     free(jac->y1); free(jac->yp1); free(jac->r1); free(jac->hcol);
+    dae_jac_split_free(&jac->split);
     memset(jac, 0, sizeof *jac);
 }
 
@@ -491,9 +520,15 @@ int dae_jac_fill(dae_jac *jac, dae_data *d, double t, double cj, const double *y
                  const double *yp, const double *r, double *data)
 {
     double t0 = phase_clock(), tires0 = phase_total(PHASE_TIRE);
-    int st = jac_fill_colored(jac, d, t, cj, y, yp, r, data);
+    int st = jac->split.ncolors > 0 ? dae_jac_split_fill(jac, d, t, cj, y, yp, r, data)
+                                    : jac_fill_colored(jac, d, t, cj, y, yp, r, data);
     phase_add(PHASE_JACOBIAN, t0 + (phase_total(PHASE_TIRE) - tires0));
     return st;
+}
+
+int dae_jac_residuals_per_fill(const dae_jac *jac)
+{
+    return jac->split.ncolors > 0 ? jac->split.ncolors + 1 : jac->ncolors;
 }
 
 static int jac_fill_colored(dae_jac *jac, dae_data *d, double t, double cj, const double *y,

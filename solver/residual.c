@@ -5,11 +5,26 @@
 #include <string.h>
 
 #include "solver/dae_states.h"
+#include "solver/residual_split.h"
 #include "solver/rotation.h"
 
-/* Adds Gᵀλ and Φ_qᵀμ of one two-body piece (6 + 7 columns per side) to the rows of its bodies. */
-static void add_piece(const dae_data *d, int bi, int bj, const double *G, const double *P, double lam,
-                      double mu, double *r)
+/* While the Newton matrix is differenced: the share of piece p on one side, as added to r
+ * (G λ on the velocity rows, then Φ_q μ on the position rows; solver/residual_split.h). */
+static void record_piece(const dae_data *d, int p, int side, const dae_body_slot *s, const double *Gs,
+                         const double *Ps, double lam, double mu)
+{
+    int off = d->split->piece_off[2 * p + side];
+    if (off < 0) return;
+    double *v = d->split->val + off;
+    int nv = s->nq ? 6 : 3;
+    for (int a = 0; a < nv; a++) v[a] = Gs[a] * lam;
+    for (int a = 0; a < 3 + s->nq; a++) v[nv + a] = Ps[a] * mu;
+}
+
+/* Adds Gᵀλ and Φ_qᵀμ of one two-body piece p (6 + 7 columns per side) to the rows of its
+ * bodies. */
+static void add_piece(const dae_data *d, int p, int bi, int bj, const double *G, const double *P,
+                      double lam, double mu, double *r)
 {
     const dae_body_slot *s[2] = { &d->slot[bi], &d->slot[bj] };
     for (int side = 0; side < 2; side++) {
@@ -22,6 +37,7 @@ static void add_piece(const dae_data *d, int bi, int bj, const double *G, const 
         if (s[side]->nq)
             for (int a = 0; a < 3; a++) r[s[side]->vel + 3 + a] += Gs[3 + a] * lam;
         for (int a = 0; a < s[side]->nq; a++) r[s[side]->pos + 3 + a] += Ps[3 + a] * mu;
+        if (d->split) record_piece(d, p, side, s[side], Gs, Ps, lam, mu);
     }
 }
 
@@ -35,14 +51,14 @@ static void add_constraint_terms(const dae_data *d, const double *y, double *r)
         for (int row = k->row; row < k->row + k->nrows; row++) {
             if (!d->row_active[row]) continue;
             double lam = S * ucf * y[d->off_lam + row], mu = S * y[d->off_mu + row];
-            add_piece(d, k->bi, k->bj, d->G + 12 * row, d->Phi_q + 14 * row, lam, mu, r);
+            add_piece(d, row, k->bi, k->bj, d->G + 12 * row, d->Phi_q + 14 * row, lam, mu, r);
         }
     }
     for (int k = 0; k < d->nterm; k++) {
         const dae_term *t = &d->term[k];
         if (!d->row_active[t->row]) continue;
         double lam = S * ucf * y[d->off_lam + t->row], mu = S * y[d->off_mu + t->row];
-        add_piece(d, t->bi, t->bj, t->G, t->Phi_q, lam, mu, r);
+        add_piece(d, d->nrows + k, t->bi, t->bj, t->G, t->Phi_q, lam, mu, r);
     }
 }
 
@@ -57,9 +73,13 @@ static void body_rows(const dae_data *d, const double *y, const double *yp, doub
         if (s->pos < 0) continue;
         const model_body *body = &m->bodies[b];
         const double *F = d->force + 6 * b, *acc = d->acc + 6 * b;
+        double *own = d->split && d->split->own_off[b] >= 0 ? d->split->val + d->split->own_off[b] : NULL;
+        int np = 3 + s->nq;
         for (int a = 0; a < 3; a++) {
+            double inertial = body->mass * (acc[a] - g[a]);
             r[s->pos + a] = yp[s->pos + a] - y[s->vel + a];
-            r[s->vel + a] = body->mass * (acc[a] - g[a]) - ucf * F[a];
+            r[s->vel + a] = inertial - ucf * F[a];
+            if (own) { own[a] = r[s->pos + a]; own[np + a] = inertial; }
         }
         if (!s->nq) continue;
         const double *q = y + s->pos + 3, *w = y + s->vel + 3;
@@ -72,6 +92,10 @@ static void body_rows(const dae_data *d, const double *y, const double *yp, doub
         mat3_vec(body->inertia, acc + 3, Jwd);
         vec3_cross(w, Jw, gyro);
         for (int a = 0; a < 3; a++) r[s->vel + 3 + a] = Jwd[a] + gyro[a] - ucf * F[3 + a];
+        if (own) {    /* the body's own terms, for the Jacobian's split differences */
+            for (int a = 0; a < 4; a++) own[3 + a] = r[s->pos + 3 + a];
+            for (int a = 0; a < 3; a++) own[np + 3 + a] = Jwd[a] + gyro[a];
+        }
         r[s->norm] = 0.5 * (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] - 1.0);
     }
 }

@@ -2,10 +2,12 @@
  * current state. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "solver/constraint_coupler.h"
 #include "solver/constraint_gcon.h"
 #include "solver/residual.h"
+#include "solver/residual_split.h"
 #include "solver/usersub.h"
 
 /* D, Ḋ, D̈ of a MOTION of any level at the stage time (solver/motion_profile.h). */
@@ -43,10 +45,47 @@ static int eval_one(dae_data *d, dae_con *k)
     return 0;
 }
 
+/* The rows of constraint c (and of its coordinate terms) to or from the base-point copy of
+ * the Jacobian's split evaluation (solver/residual_split.h). */
+static void base_copy(dae_data *d, int c, int restore)
+{
+    const dae_con *k = &d->con[c];
+    for (int row = k->row; row < k->row + k->nrows; row++) {
+        double *b = d->split->base_rows + 29 * row;
+        double *G = d->G + 12 * row, *P = d->Phi_q + 14 * row;
+        if (restore) {
+            d->phi[row] = b[0]; d->nu[row] = b[1]; d->gamma[row] = b[2];
+            memcpy(G, b + 3, 12 * sizeof(double));
+            memcpy(P, b + 15, 14 * sizeof(double));
+        } else {
+            b[0] = d->phi[row]; b[1] = d->nu[row]; b[2] = d->gamma[row];
+            memcpy(b + 3, G, 12 * sizeof(double));
+            memcpy(b + 15, P, 14 * sizeof(double));
+        }
+    }
+    for (int t = k->term0; t < k->term0 + k->nterms; t++) {
+        double *b = d->split->base_terms + 26 * t;
+        if (restore) {
+            memcpy(d->term[t].G, b, 12 * sizeof(double));
+            memcpy(d->term[t].Phi_q, b + 12, 14 * sizeof(double));
+        } else {
+            memcpy(b, d->term[t].G, 12 * sizeof(double));
+            memcpy(b + 12, d->term[t].Phi_q, 14 * sizeof(double));
+        }
+    }
+}
+
 int dae_stage_constraints(dae_data *d, int with_ic)
 {
-    for (int c = 0; c < d->ncon; c++)
+    const dae_split_rec *sp = d->split;
+    for (int c = 0; c < d->ncon; c++) {
+        if (sp && sp->clean_con && sp->clean_con[c]) {   /* inputs as at the base point */
+            base_copy(d, c, 1);
+            continue;
+        }
         if (eval_one(d, &d->con[c])) return 1;
+        if (sp && sp->capture) base_copy(d, c, 0);
+    }
     if (with_ic)
         for (int c = 0; c < d->niccon; c++)
             if (eval_one(d, &d->iccon[c])) return 1;

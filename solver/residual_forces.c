@@ -10,6 +10,7 @@
 #include "solver/force.h"
 #include "solver/dae_force_measure.h"
 #include "solver/residual.h"
+#include "solver/residual_split.h"
 #include "solver/rotation.h"
 #include "solver/usersub.h"
 #include "tire/sti.h"
@@ -40,7 +41,9 @@ int dae_forces_supported(const adm_model *m, char *err, size_t errlen)
     return 1;
 }
 
-static void apply_side(dae_data *d, int marker, const double f[3], const double t[3], const double p[3])
+/* rec: the 2 g + side slot of d->split->force_off (solver/residual_split.h) */
+static void apply_side(dae_data *d, int marker, const double f[3], const double t[3], const double p[3],
+                       int rec)
 {
     int b = d->m->markers[marker].body;
     if (d->slot[b].pos < 0) return;            /* on ground: no equation */
@@ -51,12 +54,18 @@ static void apply_side(dae_data *d, int marker, const double f[3], const double 
         F[a] += f[a];
         F[3 + a] += tb[a];
     }
+    if (d->split && d->split->force_off[rec] >= 0) {   /* the share as it enters the rows */
+        double *v = d->split->val + d->split->force_off[rec], ucf = d->m->ucf;
+        for (int a = 0; a < 3; a++) v[a] = -ucf * f[a];
+        if (d->slot[b].nq)
+            for (int a = 0; a < 3; a++) v[3 + a] = -ucf * tb[a];
+    }
 }
 
-static void apply_pair(dae_data *d, int mi, int mj, const force_pair *fp)
+static void apply_pair(dae_data *d, int g, int mi, int mj, const force_pair *fp)
 {
-    apply_side(d, mi, fp->f_i, fp->t_i, fp->p_i);
-    if (fp->has_reaction && mj >= 0) apply_side(d, mj, fp->f_j, fp->t_j, fp->p_j);
+    apply_side(d, mi, fp->f_i, fp->t_i, fp->p_i, 2 * g);
+    if (fp->has_reaction && mj >= 0) apply_side(d, mj, fp->f_j, fp->t_j, fp->p_j, 2 * g + 1);
 }
 
 int dae_stage_forces(dae_data *d)
@@ -69,10 +78,16 @@ int dae_stage_forces(dae_data *d)
         force_pair fp;
         int mi, mj;
         if (dae_applied_inactive(m, g)) continue;      /* DEACTIVATE/ command */
-        int st = dae_applied_force(d, d->y_stage, g, 0, &fp);
-        if (st) return st;                             /* -1: a user routine stopped the run */
+        const dae_split_rec *sp = d->split;
+        if (sp && sp->clean_force && sp->clean_force[g]) {
+            fp = sp->base_force[g];                    /* inputs as at the base point */
+        } else {
+            int st = dae_applied_force(d, d->y_stage, g, 0, &fp);
+            if (st) return st;                         /* -1: a user routine stopped the run */
+            if (sp && sp->capture) sp->base_force[g] = fp;
+        }
         dae_applied_markers(m, g, &mi, &mj);
-        apply_pair(d, mi, mj, &fp);
+        apply_pair(d, g, mi, mj, &fp);
     }
     return 0;
 }

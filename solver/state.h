@@ -130,6 +130,9 @@ typedef struct dae_data {
     char err[256];             /* why the last stage failed */
     struct usersub_set *user;  /* the USER routines of the force elements (solver/usersub.h),
                                   NULL when there are none */
+    struct dae_split_rec *split; /* set only while the Newton matrix is differenced: where the
+                                  residual records each element's share of the body rows
+                                  (solver/residual_split.h); NULL otherwise */
 } dae_data;
 
 /* Lays out the state for m and checks that every element is one the dynamics supports.
