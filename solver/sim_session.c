@@ -278,7 +278,8 @@ void sim_session_stats(const sim_session *s, sim_stats *out)
     out->nliters = s->base[3] + v[3];
     out->errfails = s->base[4] + v[4];
     out->convfails = s->base[5] + v[5];
-    out->ncolors = s->sc.jac.ncolors;
+    /* the colouring the dynamics differences with (the element-split one when it pays) */
+    out->ncolors = s->sc.jac.split.ncolors > 0 ? s->sc.jac.split.ncolors : s->sc.jac.ncolors;
     out->nnz = s->sc.jac.nnz;
     out->n = s->d->n;
     out->t_reached = s->t;
