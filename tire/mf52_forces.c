@@ -296,13 +296,16 @@ static void steady_mf52(const mf52_params *p, const mf52_point *pt, double Vcx, 
     o->My = mf52_rolling_resistance(p, pt, o, o->Fx, Vcx);
 }
 
+/* The factors without turn slip (as mf52_zeta_none), as a constant to copy: the evaluation is hot. */
+static const mf52_zeta no_turn_slip = {.z = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0}};
+
 void mf52_steady(const mf52_params *p, const mf52_inputs *in, mf52_outputs *o)
 {
     memset(o, 0, sizeof *o);
     int use_mode = in->override_use_mode ? in->use_mode : p->use_mode;
     o->mirrored = is_mirrored(p, use_mode, in->mount);
     o->Fz = in->Fz;
-    mf52_zeta_none(&o->zeta);
+    o->zeta = no_turn_slip;
     if (!(in->Fz > 0.0)) return; /* no contact: no force (also NaN loads) */
 
     mf52_point pt;
@@ -336,14 +339,11 @@ void mf52_steady(const mf52_params *p, const mf52_inputs *in, mf52_outputs *o)
     pt.gamma_z = pt.gamma * P(LGAZ);
     pt.dpi = p->mf6 ? mf61_pressure_increment(p, in->pressure) : 0.0;
     int mode = (use_mode < 0 ? -use_mode : use_mode) % 10;
-    mf52_zeta zeta;
     pt.ts = in->turn_slip && mode == 5 && p->format != MF52_FORMAT_PACTIME ? in->turn_slip : NULL;
-    pt.zeta = &zeta;
+    pt.zeta = &o->zeta; /* filled in place (all 1 already without turn slip) */
     pt.vcx = in->Vcx;
     if (pt.ts) /* the spin mirrors with the tire, like alpha and gamma */
-        mf52_zeta_begin(pt.ts, pt.dfz, mirror * in->phit, in->omega, pt.gamma, in->Vcx, &zeta);
-    else
-        mf52_zeta_none(&zeta);
+        mf52_zeta_begin(pt.ts, pt.dfz, mirror * in->phit, in->omega, pt.gamma, in->Vcx, &o->zeta);
 
     if (p->pacmc) {
         pacmc_forces(p, &pt, in->Vcx, mode, o);
@@ -357,7 +357,6 @@ void mf52_steady(const mf52_params *p, const mf52_inputs *in, mf52_outputs *o)
     if (mode == 0 || mode == 2) o->Fx = o->My = 0.0;
     if (mode == 0 || mode == 1) o->Fy = o->Mx = o->Mz = 0.0;
 
-    o->zeta = zeta;
     o->Fz = in->Fz;
     o->Fx *= load_scale;
     o->Fy *= load_scale * mirror;
