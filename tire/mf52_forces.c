@@ -18,6 +18,24 @@ static double at_most_one(double e) { return e > 1.0 ? 1.0 : e; } /* curvature f
  * the residual moment use it at every evaluation). */
 static double cos_atan(double x) { return 1.0 / sqrt(1.0 + x * x); }
 
+double mf52_sine_formula(double B, double C, double D, double E, double x)
+{
+    double bx = B * x;
+    return D * sin(C * atan(bx - E * (bx - atan(bx))));
+}
+
+double mf52_cosine_formula(double B, double C, double E, double x)
+{
+    double bx = B * x;
+    return cos(C * atan(bx - E * (bx - atan(bx))));
+}
+
+double mf52_stiffness_factor(double K, double C, double D)
+{
+    double cd = C * D;
+    return cd != 0.0 ? K / cd : 0.0;
+}
+
 /* Pure longitudinal slip, eq. 19-30. */
 static void longitudinal_pure(const mf52_params *p, const mf52_point *pt, mf52_outputs *o)
 {
@@ -97,7 +115,7 @@ static void aligning_coefficients(const mf52_params *p, const mf52_point *pt, mf
     double at = pt->alpha + o->SHt;                                                 /* eq. 47 */
     o->Et = at_most_one((P(QEZ1) + P(QEZ2) * dfz + P(QEZ3) * dfz * dfz) *
                         (1.0 + (P(QEZ4) + P(QEZ5) * gz) * (2.0 / pi) *
-                                   fast_atan(o->Bt * o->Ct * at)));                 /* eq. 55 */
+                                   atan(o->Bt * o->Ct * at)));                      /* eq. 55 */
     o->Br = (P(QBZ9) * pt->lkmuy + P(QBZ10) * o->By * o->Cy) * z->z[6];             /* eq. 56 */
     o->Dr = Fz * ((P(QDZ6) + P(QDZ7) * dfz) * P(LRES) * z->z[2] +
                   (P(QDZ8) + P(QDZ9) * dfz) * gz * z->z[0]) * pt->R0 * pt->lmuy +
@@ -114,7 +132,7 @@ static double trail_at(const mf52_outputs *o, double x, double cos_alpha)
 static double residual_at(const mf52_outputs *o, double x, double cos_alpha, double Cr)
 {
     if (Cr == 1.0) return o->Dr * cos_atan(o->Br * x) * cos_alpha;
-    return o->Dr * cos(Cr * fast_atan(o->Br * x)) * cos_alpha;
+    return o->Dr * cos(Cr * atan(o->Br * x)) * cos_alpha;
 }
 
 /* Combined slip with the cosine weighting functions, eq. 60-79.  Sets Fx, Fy, Gxa, Gyk, SVyk. */
@@ -136,7 +154,7 @@ static void combined_weighting(const mf52_params *p, const mf52_point *pt, mf52_
     double SHyk = P(RHY1) + P(RHY2) * dfz;
     double DVyk = o->muy * pt->Fz * (P(RVY1) + P(RVY2) * dfz + P(RVY3) * pt->gamma) *
                   cos_atan(P(RVY4) * a);                                            /* eq. 78 */
-    o->SVyk = DVyk * sin(P(RVY5) * fast_atan(P(RVY6) * k)) * P(LVYKA);              /* eq. 77 */
+    o->SVyk = DVyk * sin(P(RVY5) * atan(P(RVY6) * k)) * P(LVYKA);                   /* eq. 77 */
     o->Gyk = mf52_cosine_formula(Byk, Cyk, Eyk, k + SHyk) /
              mf52_cosine_formula(Byk, Cyk, Eyk, SHyk);
     o->Fy = o->Gyk * o->Fy0 + o->SVyk;
@@ -180,9 +198,8 @@ void mf52_aligning_combined(const mf52_params *p, const mf52_point *pt, mf52_out
     double ratio = o->Kya != 0.0 ? o->Kxk / o->Kya : 0.0;
     double k2 = ratio * ratio * pt->kappa * pt->kappa;
     double at = pt->alpha + o->SHt, ar = pt->alpha + o->SHf;
-    double tan_at = tan(at), tan_ar = tan(ar);
-    double at_eq = fast_atan(sqrt(tan_at * tan_at + k2)) * sgn(at);                 /* eq. 86 */
-    double ar_eq = fast_atan(sqrt(tan_ar * tan_ar + k2)) * sgn(ar);                 /* eq. 87 */
+    double at_eq = atan(sqrt(tan(at) * tan(at) + k2)) * sgn(at);                    /* eq. 86 */
+    double ar_eq = atan(sqrt(tan(ar) * tan(ar) + k2)) * sgn(ar);                    /* eq. 87 */
     double Fyp = o->Gyk * fy_trail;
     o->s = pt->R0 * (P(SSZ1) + P(SSZ2) * (o->Fy / pt->Fz0) + (P(SSZ3) + P(SSZ4) * pt->dfz) *
                                                                  pt->gamma_z) * P(LS);
@@ -200,12 +217,10 @@ double mf52_overturning(const mf52_params *p, const mf52_point *pt, double Fy)
 {
     double Fz = pt->Fz, g = pt->gamma, fz_n = Fz / pt->Fz0, fy_n = Fy / pt->Fz0;
     double inner = P(QSX1) * P(LVMX) - P(QSX2) * g + P(QSX3) * fy_n;
-    if (P(QSX4) != 0.0) {
-        double u = P(QSX6) * fz_n;
-        inner += P(QSX4) * cos(P(QSX5) * fast_atan(u * u)) *
-                 sin(P(QSX7) * g + P(QSX8) * fast_atan(P(QSX9) * fy_n));
-    }
-    if (P(QSX10) != 0.0) inner += P(QSX10) * fast_atan(P(QSX11) * fz_n) * g;
+    if (P(QSX4) != 0.0)
+        inner += P(QSX4) * cos(P(QSX5) * atan(pow(P(QSX6) * fz_n, 2))) *
+                 sin(P(QSX7) * g + P(QSX8) * atan(P(QSX9) * fy_n));
+    if (P(QSX10) != 0.0) inner += P(QSX10) * atan(P(QSX11) * fz_n) * g;
     return pt->R0 * Fz * inner * P(LMX) +
            pt->R0 * P(LMX) * (Fy * (P(QSX13) + P(QSX14) * fabs(g)) - Fz * P(QSX12) * g * fabs(g));
 }

@@ -3,9 +3,6 @@
 #ifndef ADMRUN_TIRE_MF52_INTERNAL_H
 #define ADMRUN_TIRE_MF52_INTERNAL_H
 
-#include <math.h>
-
-#include "tire/fast_math.h"
 #include "tire/mf52_forces.h"
 #include "tire/mf52_turn_slip.h"
 
@@ -25,31 +22,12 @@ typedef struct mf52_point {
     double vcx;                       /* signed speed (direction of the spin shift) */
 } mf52_point;
 
-/* Inline: every force and moment goes through these several times per evaluation, and their
- * atan (tire/fast_math.h, within 0.56 ulp) is most of the evaluation's cost. */
-
-/* C atan(B x - E (B x - atan(B x))): the angle of the Magic Formula (seed eq. 15, 16). */
-static inline double mf52_formula_angle(double B, double C, double E, double x)
-{
-    double bx = B * x;
-    return C * fast_atan(bx - E * (bx - fast_atan(bx)));
-}
 /* y = D sin(C atan(B x - E (B x - atan(B x)))): the Magic Formula (seed eq. 15). */
-static inline double mf52_sine_formula(double B, double C, double D, double E, double x)
-{
-    return D * sin(mf52_formula_angle(B, C, E, x));
-}
+double mf52_sine_formula(double B, double C, double D, double E, double x);
 /* cos(C atan(B x - E (B x - atan(B x)))): the cosine version without D (seed eq. 16). */
-static inline double mf52_cosine_formula(double B, double C, double E, double x)
-{
-    return cos(mf52_formula_angle(B, C, E, x));
-}
+double mf52_cosine_formula(double B, double C, double E, double x);
 /* B = K/(C D), 0 when C D = 0 (then D, and with it the force, is 0 too). */
-static inline double mf52_stiffness_factor(double K, double C, double D)
-{
-    double cd = C * D;
-    return cd != 0.0 ? K / cd : 0.0;
-}
+double mf52_stiffness_factor(double K, double C, double D);
 
 /* PAC-TIME pure side slip (seed PAC-TIME eq. 30-43): fills Fy0, Kya, Kyg, By, Cy, Dy, Ey, SHy,
  * SVy, muy and returns the force that multiplies the pneumatic trail in Mz0,

@@ -5,8 +5,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "tire/fast_math.h"
-
 #define P(name) (p->v[MF52_##name])
 
 /* A key of any block (for the unsuffixed aliases QFCX, QFCY, QFCG). */
@@ -184,7 +182,7 @@ double mf52_effective_radius(const mf52_vertical *v, double rho, double omega)
 {
     double rd = (rho > 0.0 ? rho : 0.0) / v->rho_fz0;
     return v->r0 + mf52_radius_growth(v, omega) -
-           v->rho_fz0 * (v->dreff * fast_atan(v->breff * rd) + v->freff * rd);
+           v->rho_fz0 * (v->dreff * atan(v->breff * rd) + v->freff * rd);
 }
 
 double mf52_bottoming_load(const mf52_vertical *v, double pen, double gamma, double *offset)
