@@ -3,9 +3,8 @@
  * below, over a grid of kappa x alpha x gamma x Fz, to 1e-12 relative.
  *
  * Why this test exists: tire/mf52_forces.c is written for speed (the load and camber terms once
- * per evaluation, cos(atan x) as 1/sqrt(1 + x^2), sin(2 atan u) as 2u/(1 + u^2), the inline table
- * atan of tire/fast_math.h, ...).  Every such rewrite must leave the result where the textbook
- * form puts it, up to round-off.  The transcription here evaluates each equation as printed, with
+ * per evaluation, cos(atan x) as 1/sqrt(1 + x^2), sin(2 atan u) as 2u/(1 + u^2), ...).  Every
+ * such rewrite must leave the result where the textbook form puts it, up to round-off.  The transcription here evaluates each equation as printed, with
  * libm for every atan/sin/cos/tan/exp/pow, no shared terms.
  *
  * Conventions the transcription takes from tire/mf52_forces.c (each is documented there and
