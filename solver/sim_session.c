@@ -20,6 +20,7 @@
 #include "solver/simulate_klu.h"
 #include "solver/static.h"
 #include "solver/sundials_compat.h"
+#include "tire/sti.h"
 
 typedef struct sim_ctx {
     dae_data *d;
@@ -52,6 +53,8 @@ struct sim_session {
     double t_failed;           /* where the integrator gave up (0: it did not) */
     unsigned sensor_stop;      /* MODEL_SENSOR_HALT / _RETURN: a sensor ended the last run */
     long sensor_stop_id;
+    int step_hook;             /* a tire with internal states: IDA one step at a time, every
+                                  accepted step reported (tire/tire_model.h) */
 };
 
 static int ida_residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void *user)
@@ -80,6 +83,22 @@ static int ida_sensor_roots(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype 
 {
     sim_ctx *c = user;
     return sensor_roots(c->sensors, c->d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+}
+
+/* IDASolve to tout.  A deck with a tire that has states of its own (tire/tire_model.h "Models
+   with internal states") needs every accepted step: IDA_NORMAL has no callback for it, so such
+   a deck runs IDA_ONE_STEP (the same steps: the stop time is tout either way) and the tires
+   commit at every return, a root's time included (the belt then integrates from the root on);
+   every other deck keeps IDA_NORMAL, its numerics untouched. */
+static int ida_solve_to(sim_session *s, double tout, double *tret)
+{
+    if (!s->step_hook) return IDASolve(s->mem, tout, tret, s->y, s->yp, IDA_NORMAL);
+    for (;;) {
+        int flag = IDASolve(s->mem, tout, tret, s->y, s->yp, IDA_ONE_STEP);
+        if (flag < 0) return flag;
+        sti_step_accepted(s->d, *tret, s->Y, s->YP);
+        if (flag != IDA_SUCCESS || *tret >= tout) return flag;
+    }
 }
 
 static double integration_error(const sim_options *o) { return o->error > 0 ? o->error : 1e-3; }
@@ -220,6 +239,9 @@ sim_session *sim_session_create(const adm_model *m, const sim_options *o, char *
         memcpy(s->Y + d->off_diff, o->start_states, sizeof(double) * (size_t)d->ndiff);
         memcpy(s->Y + d->off_var, o->start_states + d->ndiff, sizeof(double) * (size_t)d->nloopvar);
     }
+    s->step_hook = sti_has_internal_states(d->tires);
+    sti_log_notes(d->tires, o->log);
+    if (s->step_hook) sti_initial_internal_states(d, 0.0, s->Y, s->YP);   /* at the design pose */
     if (dae_initial_conditions(d, 0.0, s->Y, s->YP, err, errlen)) goto fail;
     /* which rows the redundancy analysis kept (rows held for deactivated elements count as
        kept: they are not redundant, only switched off) */
@@ -321,6 +343,9 @@ static int reinitialise(sim_session *s, char *err, size_t errlen)
     /* the initial-conditions analysis from the current state: a no-op for positions and
        velocities unless a re-activated constraint or a changed MOTION no longer holds */
     memcpy(s->yo, s->Y, sizeof(double) * (size_t)s->d->n);
+    /* a STRING command may have loaded a tire with internal states (tire/tire_model.h) */
+    s->step_hook = sti_has_internal_states(s->d->tires);
+    if (s->step_hook) sti_initial_internal_states(s->d, s->t, s->Y, s->YP);
     int model_vel = s->restart_model_velocities;
     s->restart_model_velocities = 0;
     if (dae_restart_conditions(s->d, s->t, s->Y, s->YP, model_vel, err, errlen)) return -1;
@@ -480,11 +505,11 @@ int sim_session_run(sim_session *s, const sim_run *run, sim_output_fn out, void 
         }
         double tret = 0.0;
         IDASetStopTime(s->mem, tout);
-        int flag = IDASolve(s->mem, tout, &tret, s->y, s->yp, IDA_NORMAL);
+        int flag = ida_solve_to(s, tout, &tret);
         while (flag == IDA_ROOT_RETURN) {     /* a SENSOR triggered at tret (solver/sensor.c) */
             int st = on_sensor(s, tret, tout, out, ctx, err, errlen);
             if (st) return st < 0 ? -1 : 0;
-            flag = tret < tout ? IDASolve(s->mem, tout, &tret, s->y, s->yp, IDA_NORMAL) : IDA_TSTOP_RETURN;
+            flag = tret < tout ? ida_solve_to(s, tout, &tret) : IDA_TSTOP_RETURN;
         }
         if (flag < 0) {
             IDAGetCurrentTime(s->mem, &s->t_failed);

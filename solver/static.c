@@ -344,6 +344,14 @@ static int equilibrium_on(static_system *sys, const static_settings *set, double
     dae_data *d = sys->d;
     const adm_model *m = d->m;
     int N = d->n;
+    if (sti_has_internal_states(d->tires)) {
+        /* tire/tire_model.h: the belt's committed state would not follow the Newton iterates */
+        snprintf(err, errlen, "static equilibrium: the deck has a flexible-ring (FTIRE) tire, whose belt "
+                 "states are integrated by the tire itself and have no static solve in the deck's "
+                 "statics yet; settle the model with SIMULATE/DYNAMIC instead (the belt starts in its "
+                 "static shape on the road)");
+        return -1;
+    }
     for (int k = d->off_vel; k < d->off_vel + d->nvel; k++) y[k] = 0.0;   /* at rest */
     for (int k = d->off_mu; k < d->off_var; k++) y[k] = 0.0;        /* μ = 0 (loop variables kept) */
     int have_jac = 0, it, limited = 0;

@@ -3,6 +3,7 @@
 #include "tire/sti.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "solver/rotation.h"
@@ -33,7 +34,38 @@ static int contact_by_method(const sti_tire *t, const tire_wheel_state *ws, tire
     }
 }
 
+/* A model with states of its own (tire_model.h "Models with internal states"): evaluated
+ * whether or not the road contact could be made (the belt is then free of the road). */
+static void evaluate_internal(const dae_data *d, const double *y, const sti_tire *t,
+                              const tire_wheel_state *ws, tire_commit commit, sti_eval *e)
+{
+    int have_contact = contact_by_method(t, ws, &e->c) == 0;
+    tire_input *in = &e->in;
+    if (have_contact) {
+        double re = t->inst.ops->rolling_radius(t->inst.model, e->c.rho > 0 ? e->c.rho : 0.0, 0.0);
+        in->vertical = TIRE_FZ_FROM_PENETRATION;
+        tire_input_from_contact(&e->c, re, in);
+    }
+    in->time = d->t * d->tires->time;
+    in->side = t->side;
+    in->use_mode = TIRE_USE_MODE_FILE;
+    tire_internal_input ii = { ws, have_contact ? &e->c : NULL, &t->road, in, in->time, commit };
+    t->inst.ops->eval_internal(t->inst.model, &ii, &e->out);
+    /* the ARRAY's DIFFs carry nothing for such a model: they decay */
+    for (int j = 0; j < t->ndiff; j++)
+        e->state_dot[j] = -y[d->off_diff + t->diff[j]] * d->tires->len / d->tires->time;
+    e->ok = have_contact;
+    if (have_contact) tire_force_at_centre(&e->c, e->centre, &e->out, e->force, e->torque);
+}
+
+static void evaluate_tire(const dae_data *d, const double *y, int ti, tire_commit commit, sti_eval *e);
+
 void sti_evaluate(const dae_data *d, const double *y, int ti, sti_eval *e)
+{
+    evaluate_tire(d, y, ti, TIRE_TRIAL, e);
+}
+
+static void evaluate_tire(const dae_data *d, const double *y, int ti, tire_commit commit, sti_eval *e)
 {
     const sti_set *s = d->tires;
     const sti_tire *t = &s->tire[ti];
@@ -66,6 +98,10 @@ void sti_evaluate(const dae_data *d, const double *y, int ti, sti_eval *e)
     }
 
     const tire_model_ops *ops = t->inst.ops;
+    if (ops->eval_internal) {
+        evaluate_internal(d, y, t, &ws, commit, e);
+        return;
+    }
     double state[STI_MAX_STATES] = { 0 };
     for (int j = 0; j < t->ndiff; j++) state[j] = y[d->off_diff + t->diff[j]] * L;
     if (contact_by_method(t, &ws, &e->c) != 0) {
@@ -116,6 +152,47 @@ static const sti_eval *evaluate_once(const dae_data *d, const double *y, int ti)
         for (int j = 0; j < t->ndiff; j++) c->state[j] = y[d->off_diff + t->diff[j]];
     }
     return &c->e;
+}
+
+int sti_has_internal_states(const sti_set *s)
+{
+    for (int ti = 0; s && ti < s->n; ti++)
+        if (s->tire[ti].inst.ops->eval_internal) return 1;
+    return 0;
+}
+
+/* Every tire with internal states evaluated at the accepted (t, y) with `commit`; the
+ * residual's cached evaluations are dropped (they were trials from the old state). */
+static void notify_internal(dae_data *d, double t, const double *y, const double *yp, tire_commit commit)
+{
+    sti_set *s = d->tires;
+    if (!sti_has_internal_states(s)) return;
+    dae_state_kinematics(d, t, y, yp);
+    for (int ti = 0; ti < s->n; ti++) {
+        if (!s->tire[ti].inst.ops->eval_internal) continue;
+        double t0 = phase_clock();
+        evaluate_tire(d, y, ti, commit, &s->cache[ti].e);
+        phase_add(PHASE_TIRE, t0);
+        s->cache[ti].valid = 0;
+    }
+}
+
+void sti_step_accepted(dae_data *d, double t, const double *y, const double *yp)
+{
+    notify_internal(d, t, y, yp, TIRE_COMMIT);
+}
+
+void sti_initial_internal_states(dae_data *d, double t, const double *y, const double *yp)
+{
+    notify_internal(d, t, y, yp, TIRE_INITIAL);
+}
+
+void sti_log_notes(const sti_set *s, FILE *log)
+{
+    for (int ti = 0; s && log && ti < s->n; ti++)
+        if (s->tire[ti].note[0])
+            fprintf(log, "admrun: GFORCE/%ld, tire '%s':\n%s\n", s->tire[ti].gforce_id,
+                    s->tire[ti].tire_path, s->tire[ti].note);
 }
 
 int sti_gforce_eval(const dae_data *d, const double *y, int k, force_pair *fp)

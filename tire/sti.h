@@ -44,6 +44,7 @@
 #define ADMRUN_TIRE_STI_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "road/road.h"
 #include "solver/force.h"
@@ -97,6 +98,9 @@ typedef struct sti_tire {
     int scale_index[STI_MAX_SCALING];
     /* the dataset SPLINE that gives the vertical load curve (tire/sti_user_array.c), 0: none */
     long load_spline_id;
+    /* the model's set-up message (tire_model_ops.setup_message, e.g. the ring tire's CTI
+       rim-mass message): written to the run's log (.msg) by sti_log_notes */
+    char note[1024];
 } sti_tire;
 
 struct sti_eval_cache;
@@ -191,6 +195,18 @@ double sti_diff_rate(const struct dae_data *d, int k);
 /* The 8 request columns of tire request q (USER(902, reqtyp, gforce_id)); returns 0, or -1
  * when q is not a tire request of a known tire or reqtyp is unknown (columns zero). */
 int sti_request_values(const struct dae_data *d, const double *y, const model_request *q, double v[8]);
+
+/* Models with internal states (tire/tire_model.h "Models with internal states"): 1 when a
+ * tire of s has one (the solver then runs IDA step by step and reports accepted steps). */
+int sti_has_internal_states(const sti_set *s);
+/* IDA accepted a step at t with (y, yp): every such tire commits its states there.  Runs the
+ * kinematics stage of d at (t, y). */
+void sti_step_accepted(struct dae_data *d, double t, const double *y, const double *yp);
+/* Before the initial-conditions analysis at the design pose (t, y): every such tire sets its
+ * states to their equilibrium there (may allocate: not in the residual path). */
+void sti_initial_internal_states(struct dae_data *d, double t, const double *y, const double *yp);
+/* The set-up messages of the tires' models (sti_tire.note) on log, one block per tire. */
+void sti_log_notes(const sti_set *s, FILE *log);
 
 /* Jacobian pattern entries of the tires: every tire DIFF row in the columns of the wheel, RM
  * and JFLOAT bodies and of the tire's DIFFs; the dynamic rows of the wheel and JFLOAT bodies

@@ -309,6 +309,8 @@ static int build_tire(const adm_model *m, sti_set *s, int k, sti_tire *t, char *
         return -1;
     }
     t->nstates = ns;
+    t->note[0] = '\0';
+    if (t->inst.ops->setup_message) t->inst.ops->setup_message(t->inst.model, t->note, sizeof t->note);
     /* The unloaded radius: the model's rolling radius at zero penetration and load. */
     t->r0 = t->inst.ops->rolling_radius(t->inst.model, 0.0, 0.0);
     memset(&t->contact, 0, sizeof t->contact);

@@ -59,7 +59,7 @@ static const char *const rigid_channels[] = { NULL };
 
 const tire_model_ops sti_rigid_wheel_ops = {
     "RIGID_WHEEL", rigid_formats, NULL, rigid_free, rigid_nstates, rigid_steady, NULL,
-    rigid_rolling_radius, rigid_penetration_at_load, rigid_channels, NULL, NULL, NULL,
+    rigid_rolling_radius, rigid_penetration_at_load, rigid_channels, NULL, NULL, NULL, NULL, NULL,
 };
 
 int sti_rigid_wheel_load(double radius, tire_instance *inst)

@@ -63,6 +63,8 @@
 #ifndef ADMRUN_TIRE_MODEL_H
 #define ADMRUN_TIRE_MODEL_H
 
+#include <stddef.h>
+
 #include "parser/diag.h"
 #include "parser/teimorbit.h"
 
@@ -128,6 +130,54 @@ typedef struct tire_contact_spec {
     int plane_increments;   /* EQUIVALENT_PLANE_INCREMENTS: columns across the section's shadow */
 } tire_contact_spec;
 
+/* ---- Models with internal states (the flexible-ring tire, tire/ring/ring_tire.c) ----------
+ *
+ * The belt of a flexible-ring tire has hundreds of states and its own one-step integrator
+ * (ring_integrator, the file's BDF_parameter and maximum_time_step); the solver sees only the
+ * six wheel forces and moments.  Such a model implements eval_internal, which the STI calls in
+ * place of eval_steady / eval_transient, and keeps its states inside its model object (which
+ * belongs to one solver data set, tire/sti.h, so two sessions never share it).  The protocol
+ * between the solver and the model:
+ *
+ *  - commit = TIRE_TRIAL (every residual evaluation, including the finite-difference columns
+ *    of the Jacobian): the model integrates its states from the last COMMITTED (accepted)
+ *    state at time t_c to in->time with the wheel state given, returns the forces at the end,
+ *    and keeps nothing: the same (time, wheel state) always gives the same forces, so the
+ *    Newton iteration and the finite-difference Jacobian of IDA see a function of (t, y) only.
+ *    A time at or before t_c (the output row at an accepted time, a restart at an earlier
+ *    SENSOR root) integrates nothing: the committed states at the wheel state given.
+ *  - commit = TIRE_COMMIT: IDA accepted a step at in->time with this wheel state; the model
+ *    integrates as for a trial and keeps the result as its new committed state.  The solver
+ *    (solver/sim_session.c) runs IDA one step at a time (IDA_ONE_STEP) when a deck holds such
+ *    a tire, since IDA_NORMAL has no accepted-step callback, and calls sti_step_accepted after
+ *    every return of IDASolve; decks without one keep IDA_NORMAL (their numerics unchanged).
+ *  - commit = TIRE_INITIAL: before the initial-conditions analysis, at the design pose: a
+ *    model that has no states yet sets them to their equilibrium there (the ring: the belt's
+ *    static shape on the road) and commits them at in->time; one that has them treats the call
+ *    as a trial.  The solver calls it at the start of a session and before every restart after
+ *    a model change, so a tire file loaded by a STRING command between analyses starts from
+ *    its equilibrium too.  May allocate (it runs outside the residual).
+ *  - the Jacobian with respect to the wheel states is the solver's coloured finite difference
+ *    of the residual, i.e. of the six forces over the trial integration (tire/sti.h pattern:
+ *    the wheel body's rows and columns, as for any tire).
+ * Static analyses (SIMULATE/STATICS) are refused for such decks: the committed states do not
+ * follow the Newton iterates of a static solve (solver/static.c says so in its message).
+ * SAVE/RELOAD of a session does not save the model's internal states. */
+struct road;
+struct tire_wheel_state;
+struct tire_contact;
+
+typedef enum tire_commit { TIRE_TRIAL = 0, TIRE_COMMIT = 1, TIRE_INITIAL = 2 } tire_commit;
+
+typedef struct tire_internal_input {
+    const struct tire_wheel_state *wheel;  /* SI, road reference axes (tire/tire_kinematics.h) */
+    const struct tire_contact *contact;    /* the STI's contact (C, W axes), NULL: none */
+    const struct road *road;               /* the road, for the model's own queries (road.h) */
+    const tire_input *in;                  /* the slip quantities at C, as for eval_steady */
+    double time;                           /* s */
+    tire_commit commit;
+} tire_internal_input;
+
 typedef struct tire_model_ops {
     const char *name;                 /* "FIALA" */
     const char *const *formats;       /* PROPERTY_FILE_FORMAT values accepted, NULL-terminated */
@@ -163,6 +213,12 @@ typedef struct tire_model_ops {
      * Set-up only (allocates).  0, or -1 when the curve cannot be built (the model unchanged).
      * NULL: the model has no such option. */
     int (*set_load_curve)(void *model, const double *x, const double *y, int n, int linear_extrapolate);
+    /* Optional: a model with states of its own, advanced by its own integrator (see "Models
+     * with internal states" below).  NULL for every model whose states are DIFFs. */
+    int (*eval_internal)(void *model, const struct tire_internal_input *in, tire_output *out);
+    /* Optional: a message for the run's log (.msg) at set-up, e.g. the ring tire's CTI message
+     * with the mass properties to add to the rim part; "" or NULL: none. */
+    void (*setup_message)(const void *model, char *buf, size_t size);
 } tire_model_ops;
 
 /* A loaded tire: which model and its parameters. */

@@ -13,6 +13,7 @@ extern const tire_model_ops tire_model_pac89;
 extern const tire_model_ops tire_model_pac94;
 extern const tire_model_ops tire_model_521;
 extern const tire_model_ops tire_model_pacmc;
+extern const tire_model_ops tire_model_ring;
 
 static const tire_model_ops *const known_models[] = {
     &tire_model_fiala,
@@ -23,6 +24,7 @@ static const tire_model_ops *const known_models[] = {
     &tire_model_pac94,
     &tire_model_521,
     &tire_model_pacmc,
+    &tire_model_ring,
     NULL,
 };
 
