@@ -142,8 +142,10 @@ typedef struct tire_contact_spec {
  *  - commit = TIRE_TRIAL (every residual evaluation, including the finite-difference columns
  *    of the Jacobian): the model integrates its states from the last COMMITTED (accepted)
  *    state at time t_c to in->time with the wheel state given, returns the forces at the end,
- *    and keeps nothing: the same (time, wheel state) always gives the same forces, so the
- *    Newton iteration and the finite-difference Jacobian of IDA see a function of (t, y) only.
+ *    and keeps nothing: the same (time, wheel state) always gives the same forces (to round-off:
+ *    the ring's kept Newton matrix may differ between two trials, its Newton tolerance leaves
+ *    ~1e-15 relative), so the Newton iteration and the finite-difference Jacobian of IDA see a
+ *    function of (t, y) only.
  *    A time at or before t_c (the output row at an accepted time, a restart at an earlier
  *    SENSOR root) integrates nothing: the committed states at the wheel state given.
  *  - commit = TIRE_COMMIT: IDA accepted a step at in->time with this wheel state; the model
