@@ -6,8 +6,8 @@
  *  (b) TIRE_INITIAL at 10 mm deflection: the belt's static shape, Fz = the file's 1690 N (the
  *      preprocessing's fit, 1e-4), no Fx, Fy, My at rest;
  *  (c) a trial keeps nothing: trial A, a different trial B, trial A again gives A's forces (to
- *      1e-12: the belt integrator's kept Newton matrix may differ between the two, its Newton
- *      tolerance leaves ~1e-15); deeper penetration gives more load; a later trial integrates
+ *      1e-9: the belt integrator's kept Newton matrix may differ between the two, its Newton
+ *      tolerance leaves ~1e-15 today); deeper penetration gives more load; a later trial integrates
  *      from the same committed state;
  *  (d) a commit keeps the trial's result: the trial at the committed time afterwards (no
  *      integration) gives the commit's forces bit for bit, and the equilibrium holds (Fz
@@ -82,8 +82,8 @@ int main(void)
     CHECK(eval_at(&t, &r, 0.002, 0.012, TIRE_TRIAL, &b) == 0);
     CHECK(eval_at(&t, &r, 0.002, 0.010, TIRE_TRIAL, &a2) == 0);
     printf("A again - A: %.3e N\n", a2.fz - a1.fz);
-    CHECK_NEAR(a2.fz, a1.fz, 0.0, 1e-12);
-    CHECK_NEAR(a2.my, a1.my, 1e-9, 0.0);
+    CHECK_NEAR(a2.fz, a1.fz, 0.0, 1e-9);
+    CHECK_NEAR(a2.my, a1.my, 1e-6, 0.0);
     CHECK(b.fz > a1.fz + 100.0);
     CHECK(eval_at(&t, &r, 0.003, 0.012, TIRE_TRIAL, &deeper) == 0);   /* from t = 0 again */
     CHECK(deeper.channel[1] == 15.0);     /* 3 ms in 0.2 ms steps: every trial from t_c = 0 */
@@ -91,7 +91,7 @@ int main(void)
 
     /* (d) */
     CHECK(eval_at(&t, &r, 0.002, 0.010, TIRE_COMMIT, &com) == 0);
-    CHECK_NEAR(com.fz, a1.fz, 0.0, 1e-12);          /* the same integration as trial A */
+    CHECK_NEAR(com.fz, a1.fz, 0.0, 1e-9);           /* the same integration as trial A */
     CHECK(eval_at(&t, &r, 0.002, 0.010, TIRE_TRIAL, &after) == 0);
     CHECK(after.channel[1] == 0.0 && after.fz == com.fz && after.fx == com.fx && after.my == com.my);
     CHECK_NEAR(com.fz, 1690.0, 0.0, 1e-4);

@@ -12,7 +12,10 @@
  * result; a trial leaves the committed state as it was, so a residual is a function of
  * (t, y) alone and the solver's finite-difference Jacobian of the six forces (over the trial
  * integration) is consistent.  Should the belt's Newton fail, the interval is re-integrated
- * with twice as many steps (up to 16 times as many).
+ * with twice as many steps (up to 16 times as many).  The committed state is what the
+ * integrator steps: the belt's x and v (ring_integrator.x, .v); a stage that gives the
+ * integrator more states (the tread blocks' shear states of ring_tread) must add them to the
+ * snapshot (integrate_to restores, commit keeps) or a trial would leak into the next one.
  *
  * Initial state: the belt's in-plane static equilibrium on the road at the design pose
  * (ring_static_inplane, at rest, no friction), committed before the initial-conditions
