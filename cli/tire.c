@@ -221,6 +221,15 @@ int tire_cli_load(const eval_args *a, loaded_tire *t, diag_list *d)
         if (ts && teim_name_eq(ts, "RIGHT")) t->side = TIRE_SIDE_RIGHT;
     }
     teim_free(f);
+    if (ok && t->inst.ops->eval_internal) {
+        /* tire/tire_model.h "Models with internal states": no steady state without a run */
+        src_loc file_only = {a->tir, 0, 0};
+        diag_error(d, file_only, "the %s tire has states of its own (its belt), which only a deck run "
+                   "integrates: `tire eval` and `tire plot` evaluate steady states; run the tire in a "
+                   "deck (e.g. datasets/ring_rig/ring_rig.adm)", t->inst.ops->name);
+        tire_instance_free(&t->inst);
+        return 0;
+    }
     if (!ok) return 0;
     if (a->side) t->side = strcmp(a->side, "right") == 0 ? TIRE_SIDE_RIGHT : TIRE_SIDE_LEFT;
     t->mu_road = 1.0;

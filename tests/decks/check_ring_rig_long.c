@@ -12,8 +12,9 @@
  *  (b) no fore-aft or lateral force and no moment about the spin axis at standstill (symmetric
  *      footprint, no friction), and the hub force (REQTYP 6) equals the contact force (REQTYP 3);
  *  (c) the .msg holds the CTI rim-mass message with the preprocessing's rim-fixed mass;
- *  (d) bad input: SIMULATE/STATICS of the deck is refused with a message naming the tire, and a
- *      tire file with a bad value fails with file:line naming the key; both exit non-zero.
+ *  (d) bad input: SIMULATE/STATICS of the deck is refused with a message naming the tire, a
+ *      tire file with a bad value fails with file:line naming the key, `tire eval` of the ring
+ *      says it has no steady state; all exit non-zero.
  * Release: about 2 s of CPU (the belt: 80 nodes, 240 states, 0.2 ms steps), hence `long`. */
 #include "deck_check.h"
 
@@ -156,6 +157,15 @@ int main(int argc, char **argv)
     dc_require("bad tire file: file:line and the key named",
                text && strstr(text, "ftire_example.tir:") && strstr(text, "number_belt_segments"), "%s", log);
     if (text) printf("     %.*s", (int)strcspn(text, "\n") + 1, text);
+    free(text);
+
+    /* `tire eval` has no steady state of the ring to give: a clear refusal */
+    snprintf(log, sizeof log, "%s/tire_eval.log", bdir);
+    snprintf(cmd, sizeof cmd, "'%s' tire eval '%s' --fz 3000 > '%s' 2>&1", admrun, tir, log);
+    rc = system(cmd);
+    text = slurp(log);
+    dc_require("tire eval of the ring exits non-zero", rc != 0, "status %d", rc);
+    dc_require("tire eval says the belt's states need a deck run", text && strstr(text, "states of its own"), "%s", log);
     free(text);
     return dc_finish("deck.ring_rig_long");
 }
