@@ -531,31 +531,42 @@ int dae_jac_residuals_per_fill(const dae_jac *jac)
     return jac->split.ncolors > 0 ? jac->split.ncolors + 1 : jac->ncolors;
 }
 
+void dae_jac_perturb_columns(dae_jac *jac, const int *cols, int k0, int k1, const double *y,
+                             const double *yp, double cj)
+{
+    const double sq = sqrt(DBL_EPSILON);
+    for (int k = k0; k < k1; k++) {
+        int j = cols[k];
+        double h = sq * fmax(fabs(y[j]), 1.0);
+        volatile double yj = y[j] + h;   /* the step actually representable */
+        h = yj - y[j];
+        jac->hcol[j] = h;
+        jac->y1[j] = y[j] + h;
+        jac->yp1[j] = yp[j] + cj * h;
+    }
+}
+
+void dae_jac_restore_columns(dae_jac *jac, const int *cols, int k0, int k1, const double *y,
+                             const double *yp)
+{
+    for (int k = k0; k < k1; k++) {
+        jac->y1[cols[k]] = y[cols[k]];
+        jac->yp1[cols[k]] = yp[cols[k]];
+    }
+}
+
 static int jac_fill_colored(dae_jac *jac, dae_data *d, double t, double cj, const double *y,
                             const double *yp, const double *r, double *data)
 {
     int n = jac->n;
-    const double sq = sqrt(DBL_EPSILON);
     memcpy(jac->y1, y, sizeof(double) * (size_t)n);
     memcpy(jac->yp1, yp, sizeof(double) * (size_t)n);
     for (int c = 0; c < jac->ncolors; c++) {
-        for (int k = jac->color_start[c]; k < jac->color_start[c + 1]; k++) {
-            int j = jac->color_cols[k];
-            double h = sq * fmax(fabs(y[j]), 1.0);
-            volatile double yj = y[j] + h;   /* the step actually representable */
-            h = yj - y[j];
-            jac->hcol[j] = h;
-            jac->y1[j] = y[j] + h;
-            jac->yp1[j] = yp[j] + cj * h;
-        }
+        dae_jac_perturb_columns(jac, jac->color_cols, jac->color_start[c], jac->color_start[c + 1], y, yp, cj);
         usersub_set_differencing(d, 1);      /* user routines see dflag = true */
         int st = dae_residual(d, t, jac->y1, jac->yp1, jac->r1);
         usersub_set_differencing(d, 0);
-        for (int k = jac->color_start[c]; k < jac->color_start[c + 1]; k++) {
-            int j = jac->color_cols[k];
-            jac->y1[j] = y[j];
-            jac->yp1[j] = yp[j];
-        }
+        dae_jac_restore_columns(jac, jac->color_cols, jac->color_start[c], jac->color_start[c + 1], y, yp);
         if (st) return st;
         for (int k = jac->color_start[c]; k < jac->color_start[c + 1]; k++) {
             int j = jac->color_cols[k];

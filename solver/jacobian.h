@@ -75,5 +75,11 @@ void dae_jac_split_free(dae_jac_split *s);
 /* The split fill (as dae_jac_fill). */
 int dae_jac_split_fill(dae_jac *jac, dae_data *d, double t, double cj, const double *y,
                        const double *yp, const double *r, double *data);
+/* Moves the columns cols[k0..k1) of jac->y1/yp1 (copies of y, ẏ) by their steps h (recorded in
+ * jac->hcol; ẏ by c_j h, as the Newton matrix dF/dy + c_j dF/dẏ needs), or back to y, ẏ. */
+void dae_jac_perturb_columns(dae_jac *jac, const int *cols, int k0, int k1, const double *y,
+                             const double *yp, double cj);
+void dae_jac_restore_columns(dae_jac *jac, const int *cols, int k0, int k1, const double *y,
+                             const double *yp);
 
 #endif

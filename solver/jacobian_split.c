@@ -541,29 +541,16 @@ int dae_jac_split_fill(dae_jac *jac, dae_data *d, double t, double cj, const dou
 {
     dae_jac_split *S = &jac->split;
     int n = jac->n;
-    const double sq = sqrt(DBL_EPSILON);
     int st = residual_recorded(S, d, t, y, yp, jac->r1, S->rec0, -1);   /* the shares at (y, ẏ) */
     if (st) return st;
     memcpy(jac->y1, y, sizeof(double) * (size_t)n);
     memcpy(jac->yp1, yp, sizeof(double) * (size_t)n);
     for (int c = 0; c < S->ncolors; c++) {
-        for (int k = S->color_start[c]; k < S->color_start[c + 1]; k++) {
-            int j = S->color_cols[k];
-            double h = sq * fmax(fabs(y[j]), 1.0);
-            volatile double yj = y[j] + h;   /* the step actually representable */
-            h = yj - y[j];
-            jac->hcol[j] = h;
-            jac->y1[j] = y[j] + h;
-            jac->yp1[j] = yp[j] + cj * h;
-        }
+        dae_jac_perturb_columns(jac, S->color_cols, S->color_start[c], S->color_start[c + 1], y, yp, cj);
         usersub_set_differencing(d, 1);      /* user routines see dflag = true */
         st = residual_recorded(S, d, t, jac->y1, jac->yp1, jac->r1, S->rec1, c);
         usersub_set_differencing(d, 0);
-        for (int k = S->color_start[c]; k < S->color_start[c + 1]; k++) {
-            int j = S->color_cols[k];
-            jac->y1[j] = y[j];
-            jac->yp1[j] = yp[j];
-        }
+        dae_jac_restore_columns(jac, S->color_cols, S->color_start[c], S->color_start[c + 1], y, yp);
         if (st) return st;
         double *dc = S->rec1;                /* Δc, and per row Σ Δc in ascending order */
         for (int v = 0; v < S->nrec; v++) dc[v] -= S->rec0[v];
