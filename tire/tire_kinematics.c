@@ -72,7 +72,10 @@ int tire_contact_point_follower(const road *r, const tire_wheel_state *w, double
     c->rl = t;
     c->rho = r0 - t;
     c->in_contact = c->rho > 0;
-    c->gamma = asin(fmax(-1.0, fmin(1.0, -dot(s, n))));
+    /* ISO 8855 / TYDEX: the inclination is the wheel plane's rotation about x of W, positive with
+     * the top leaning to -y (to the right seen from behind); the spin axis (to the wheel's left)
+     * then points above the road plane, s . n = sin(gamma) > 0. */
+    c->gamma = asin(fmax(-1.0, fmin(1.0, dot(s, n))));
     c->omega = dot(w->omega, s);
     c->mu = rp.mu;
 

@@ -19,8 +19,9 @@
  *   rl       loaded radius |C - W|;  rho = R0 - rl the penetration (contact when > 0)
  *   rho_dot  d rho/dt, from the analytic time derivative of rl (the contact point slides along
  *            the road tangent plane)
- *   gamma    inclination, asin(-s . n): > 0 when the top of the wheel leans to +y of W (for a
- *            left wheel that is leaning outward, for a right wheel inward).  ISO defines it by
+ *   gamma    inclination, asin(s . n): the rotation of the wheel plane about x of W, > 0 when
+ *            the top of the wheel leans to -y of W, to the right seen from behind (ISO 8855,
+ *            TYDEX, MF-Tyre: for a left wheel leaning inward, for a right wheel outward).  ISO defines it by
  *            geometry, so it is not mirrored by the side flag; the side goes to the model (for
  *            the mirrored characteristics of a tire fitted on the other side).
  *   omega    spin rate: the angular velocity's component along s (> 0 rolling forward)

@@ -16,7 +16,9 @@
  *      Vsx = Vcx - Omega*Re      longitudinal slip velocity of the contact point
  *      kappa = -Vsx / |Vcx|      > 0 in traction, -1 for a locked wheel
  *      tan(alpha) = Vsy / |Vcx|  > 0 when the contact point moves to +y, giving Fy < 0
- *      gamma                     inclination: > 0 when the wheel top leans to +y of W
+ *      gamma                     inclination, a rotation about x of W: > 0 when the wheel top
+ *                                leans to -y of W (to the right seen from behind), as ISO and
+ *                                TYDEX define it; the SAE inclination is the same number
  *      phit                      turn slip (1/m), Pacejka: -psidot/Vcx (yaw part only)
  *  - Forces are those of the road on the tire at C, in W: Fz > 0 is load (W z is up), Fx > 0
  *    drives the tire forward, My < 0 resists forward rolling.
