@@ -21,7 +21,8 @@
  * the right".  Conversions from and to the interface's ISO W (x forward, y left, z up):
  *   alpha89 = +alpha_iso   (in a right turn the contact point slides to the left, +y in W, so
  *                           alpha_iso = atan(Vsy / |Vx|) > 0 too)
- *   gamma89 = -gamma_iso   (ISO inclination is positive with the top to +y, the left)
+ *   gamma89 = +gamma_iso   (both positive with the top to the right seen from behind: ISO
+ *                           inclination is the rotation about x of W, towards -y)
  *   kappa89 = 100 kappa_iso, Fx_iso = Fx89
  *   Fy_iso = -Fy89, Mz_iso = -Mz89   (SAE y and z are -y, -z of W)
  * The seed's example confirms each: its cornering stiffness BCDy > 0 with Fy89 > 0 in a right
@@ -73,7 +74,7 @@ static const pacl_variant pac89_variant = {
     .has_scaling = 0,
     .pure = pac89_pure,
     .alpha_sign = 1.0,
-    .gamma_sign = -1.0,
+    .gamma_sign = 1.0,
     .fy_sign = -1.0,
     .mz_sign = -1.0,
 };

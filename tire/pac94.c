@@ -21,8 +21,8 @@
  * inclination positive with the top to the right, Mz "positive in a left turn" (clockwise seen
  * from above), Fx and kappa positive in traction, and Fy "positive in a right turn".  Those four
  * input/moment rows are used as printed:
- *   alpha94 = -alpha_iso, gamma94 = -gamma_iso, kappa94 = 100 kappa_iso, Fx_iso = Fx94,
- *   Mz_iso = -Mz94.
+ *   alpha94 = -alpha_iso, gamma94 = +gamma_iso (the top to the right, -y of W, in both),
+ *   kappa94 = 100 kappa_iso, Fx_iso = Fx94, Mz_iso = -Mz94.
  * The Fy row is not: the seed's own example file cannot be a tire under it.  Its BCDy
  * (A3 sin(2 atan(Fz/A4)), A3 and A4 both negative) and its BCDz are both positive, i.e. Fy94
  * and Mz94 rise together with alpha94, while in any right-handed axes a tire's aligning
@@ -81,7 +81,7 @@ static const pacl_variant pac94_variant = {
     .has_scaling = 1,
     .pure = pac94_pure,
     .alpha_sign = -1.0,
-    .gamma_sign = -1.0,
+    .gamma_sign = 1.0,
     .fy_sign = 1.0,
     .mz_sign = -1.0,
 };

@@ -1,6 +1,7 @@
 /* The 5.2.1 tire (PROPERTY_FILE_FORMAT = '5.2.1'), the seed's chapter "521-Tire Model".  The
- * seed writes it in SAE axes; everything here is the interface's ISO W (tire_model.h): Fy, Mz,
- * alpha and gamma change sign between the two, Fx, kappa, Mx and Fz do not.  The equation
+ * seed writes it in SAE axes; everything here is the interface's ISO W (tire_model.h): Fy, Mz
+ * and alpha change sign between the two; Fx, kappa, Mx, Fz and the inclination gamma do not (SAE
+ * and ISO both take gamma > 0 with the top leaning to the right seen from behind).  The equation
  * method's formulas have the same form in both axis systems.
  *
  * Keys: the seed's example files print no [PARAMETER] header, so their parameters fall in
@@ -24,7 +25,7 @@
  *   Mz = -t Fy, t = a exp(-K_alpha |alpha|) / 3, a = sqrt(R0^2 - Rl^2) (half the contact length),
  *   K_alpha = cornering_stiffness_coefficient (1/angle); camber is disregarded, as the seed says.
  * Lateral, INTERPOLATION method: Fy and Mz from the *_DATA_LIST tables (tire521_tables.c), SAE
- *   data looked up at alpha_sae = -alpha, gamma_sae = -gamma.
+ *   data looked up at alpha_sae = -alpha, gamma_sae = gamma.
  * Overturning: Mx = Fy Fz / Ky (the contact patch deflected by Fy / Ky, lateral_stiffness).
  * Combined slip (seed "Combined Slip of 5.2.1", a friction ellipse as the Pacejka '89/'94 one):
  *   beta = acos(|kappa| / sqrt(kappa^2 + sin^2 alpha)),  mu_x,act = |Fx| / Fz,
@@ -314,8 +315,8 @@ static void lateral(const t521_model *m, double fz, double alpha, double gamma, 
 {
     if (m->lateral == LATERAL_INTERPOLATION) {
         double fys, mzs, fy0s, mz0s;
-        t521_tables_eval(&m->tables, -alpha, -gamma, fz, &fys, &mzs);
-        t521_tables_eval(&m->tables, 0.0, -gamma, fz, &fy0s, &mz0s);
+        t521_tables_eval(&m->tables, -alpha, gamma, fz, &fys, &mzs);
+        t521_tables_eval(&m->tables, 0.0, gamma, fz, &fy0s, &mz0s);
         *fy = -fys * mu_road;
         *mz = -mzs * mu_road;
         *fy0 = -fy0s * mu_road;

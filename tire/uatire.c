@@ -1,7 +1,9 @@
 /* The UA-Tire (University of Arizona; Gim and Nikravesh), PROPERTY_FILE_FORMAT = 'UATIRE', as
  * the seed's chapter "Using the UA-Tire Model" writes it (the seed is SAE; everything below is
- * ISO W, the interface's axes: Fy, Mz, alpha and gamma change sign between the two, kappa and Fx
- * do not, so the case tests (alpha gamma < 0) and all slip ratios are the same in both).
+ * ISO W, the interface's axes: Fy, Mz and alpha change sign between the two; kappa, Fx and the
+ * inclination gamma do not (both define gamma > 0 with the top leaning to the right seen from
+ * behind, SAE +y, ISO -y), so the seed's case test alpha_sae gamma < 0 is alpha gamma > 0 here
+ * and its tan(alpha_sae) - l sin(gamma) / (2 rl) is -(tan alpha + l sin(gamma) / (2 rl))).
  *
  * Slip (seed, "Definition of Tire Slip Quantities"; traction uses Vr = Omega Re):
  *   D = |Vx| when braking (Vsx >= 0), |Vr| = |Vx - Vsx| in traction (Vsx < 0)  (floored at 1e-3)
@@ -9,13 +11,14 @@
  *   (the seed's traction S_alpha* = (1 - Ss) tan(alpha) with the geometric tan(alpha) = Vsy/|Vx|
  *   is the same number, |Vsy| / |Vr|: both of the seed's statements hold)
  *   S_alpha = min(1, |tan alpha|),  S_gamma = |sin gamma|,
- *   S_alphagamma = min(1, |tan alpha - l sin(gamma) / (2 rl)|),  l = sqrt(8 R1 rho), rl = R1 - rho
+ *   S_alphagamma = min(1, |tan alpha + l sin(gamma) / (2 rl)|),  l = sqrt(8 R1 rho), rl = R1 - rho
  *   S* = sqrt(Ss^2 + S_alphagamma^2),  Ssag = min(1, S*)
  *   mu = (UMAX - (UMAX - UMIN) Ssag) mu_road,  mu_x = mu Ss / S*,  mu_y = mu S_alphagamma / S*
  *   (the friction circle's cos and sin of beta, with the uncapped S* so that they stay a unit
  *   vector; mu_x = mu, mu_y = 0 at S* = 0).
- * Cases: 1 alpha gamma < 0 (slip and camber push the same way); 2 alpha gamma >= 0 and
- * Ca Sa >= Cg Sg; 3 alpha gamma >= 0 and Ca Sa < Cg Sg (camber wins; the force follows gamma).
+ * Cases: 1 alpha gamma > 0 (slip and camber push the same way: both to -y); 2 alpha gamma <= 0
+ * and Ca Sa >= Cg Sg; 3 alpha gamma <= 0 and Ca Sa < Cg Sg (camber wins; the force points to the
+ * lean).
  *   Sn = (B2 + sqrt(B2^2 - B1 B3)) / B1, B1 = (3 mu Fz)^2 - (3 Cg Sg)^2, B2 = 2 Ca Sa Cg Sg,
  *   B3 = -((Cs Ss)^2 + (Ca Sa)^2)  (as printed, the same in the three cases),  ln = 1 - Sn
  *   critical ratios: Ssc = 3 mu Fz / Cs (cases 1, 2), Sgc = mu Fz / Cg (case 1),
@@ -37,8 +40,9 @@
  *   limit (ln = 1) and meets the sliding value mu_y Fz at ln = 0, the one choice continuous with
  *   the sliding state the seed prints; Mzs_a's l (printed only in the sliding state) is put in
  *   the elastic state too (a moment needs it).  ln is kept in [0, 1].
- * Signs (ISO): Fx = sgn(kappa) F_xi; Fy = -sgn(alpha) F_eta (cases 1, 2), sgn(gamma) F_eta (case 3);
- *   Mz = sgn(alpha) Mz_a + sgn(kappa) (sgn(alpha) Mzs_a - sgn(gamma) Mzs_g);
+ * Signs (ISO): Fx = sgn(kappa) F_xi; Fy = -sgn(alpha) F_eta (cases 1, 2), -sgn(gamma) F_eta
+ *   (case 3, towards the lean);
+ *   Mz = sgn(alpha) Mz_a + sgn(kappa) (sgn(alpha) Mzs_a + sgn(gamma) Mzs_g);
  *   My = -ROLLING_RESISTANCE Fz sgn(Omega) (ROLLING_RESISTANCE is a length); Mx = 0.
  * Vertical: Fz = max(0, Fzk + cz' rho_dot), Fzk = VERTICAL_STIFFNESS rho or the
  *   [DEFLECTION_LOAD_CURVE] (cubic spline); the damping is reduced at small deflection as the seed
@@ -223,7 +227,7 @@ static void gim_forces(const ua_model *m, double fz, double mu, double mux, doub
                        double sa, double sg, double alpha_gamma, double l, double rl, ua_forces *o)
 {
     double cs = m->cs, ca = m->ca, cg = m->cg;
-    int kase = alpha_gamma < 0 ? 1 : (ca * sa >= cg * sg ? 2 : 3);
+    int kase = alpha_gamma > 0 ? 1 : (ca * sa >= cg * sg ? 2 : 3);
     double b1 = pow(3.0 * mu * fz, 2) - pow(3.0 * cg * sg, 2);
     double b2 = 2.0 * ca * sa * cg * sg;
     double b3 = -(pow(cs * ss, 2) + pow(ca * sa, 2));
@@ -305,7 +309,7 @@ static void evaluate(const ua_model *m, const tire_input *in, double kappa_s, do
     double ss = fmin(1.0, fabs(kappa_s));
     double sa = fmin(1.0, fabs(tan_a));
     double sg = fabs(sin(in->gamma));
-    double sag = fmin(1.0, fabs(tan_a - l * sin(in->gamma) / (2.0 * rl)));
+    double sag = fmin(1.0, fabs(tan_a + l * sin(in->gamma) / (2.0 * rl)));
     double sstar = sqrt(ss * ss + sag * sag);
     double ssag = fmin(1.0, sstar);
     double mu = (m->umax - (m->umax - m->umin) * ssag) * in->mu_road;
@@ -321,8 +325,8 @@ static void evaluate(const ua_model *m, const tire_input *in, double kappa_s, do
     out->channel[CH_LN] = g.ln;
     double sk = sgn(kappa_s), sa_sign = sgn(tan_a), sgam = sgn(in->gamma);
     out->fx = sk * g.fxi;
-    out->fy = g.kase == 3 ? sgam * g.feta : -sa_sign * g.feta;
-    out->mz = sa_sign * g.mza + sk * (sa_sign * g.mzsa - sgam * g.mzsg);
+    out->fy = g.kase == 3 ? -sgam * g.feta : -sa_sign * g.feta;
+    out->mz = sa_sign * g.mza + sk * (sa_sign * g.mzsa + sgam * g.mzsg);
     out->my = -m->cr * fz * sgn(in->omega);
     int mode = in->use_mode == TIRE_USE_MODE_FILE ? m->use_mode : in->use_mode;
     if (mode == 2) tire_output_smooth_startup(out, in->time);
