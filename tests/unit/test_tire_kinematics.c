@@ -1,7 +1,7 @@
 /* Wheel kinematics relative to the road (tire/tire_kinematics.c) against hand-derived cases:
  * a wheel rolling straight (kappa = 0 exactly when Omega Re = Vx, rl = height, rho = R0 - h),
  * a wheel yawed by 5 degrees moving straight (alpha = -5 degrees, ISO), a cambered wheel
- * (gamma = +3 degrees leaning to +y, rl = h / cos gamma), braking and driving slip, turn slip of a
+ * (top leaning to +y by 3 degrees: gamma = -3 degrees, ISO's rotation about x; rl = h / cos gamma), braking and driving slip, turn slip of a
  * wheel on a circle, the penetration rate against a central difference of rho along the motion,
  * and the force transfer to the wheel centre against the moment balance M_W = M_C + (C - W) x F
  * written out by hand. */
@@ -121,20 +121,21 @@ static void test_yawed_wheel(const road *r)
 static void test_cambered_wheel(const road *r)
 {
     /* top leaning to +y by 3 deg: the spin axis (pointing left) tips down, s = (0, cos, -sin):
-     * gamma = +3 deg; the contact point sits below and beside W at rl = h / cos(gamma). */
+     * gamma = -3 deg (ISO 8855 / TYDEX: the rotation of the wheel plane about x of W, > 0 with
+     * the top to -y); the contact point sits below and beside W at rl = h / cos(gamma). */
     const double g = 3 * DEG, h = 0.28;
     tire_wheel_state w = wheel(0, 0, h, 0, cos(g), -sin(g));
     w.velocity[0] = 10;
     tire_contact c;
     CHECK(tire_contact_point_follower(r, &w, 0.3, &c) == 0);
-    CHECK_NEAR(c.gamma, g, 1e-15, 0);
+    CHECK_NEAR(c.gamma, -g, 1e-15, 0);
     CHECK_NEAR(c.rl, h / cos(g), 1e-15, 0);
     CHECK_NEAR(c.point[1], -h * tan(g), 1e-15, 0); /* the contact point is towards -y */
     CHECK_NEAR(c.point[2], 0, 1e-15, 0);
-    /* a right-side wheel leaning outward (its top to -y): gamma = -3 deg (ISO, not mirrored) */
+    /* a right-side wheel leaning outward (its top to -y): gamma = +3 deg (ISO, not mirrored) */
     w = wheel(0, 0, h, 0, cos(g), sin(g));
     CHECK(tire_contact_point_follower(r, &w, 0.3, &c) == 0);
-    CHECK_NEAR(c.gamma, -g, 1e-15, 0);
+    CHECK_NEAR(c.gamma, g, 1e-15, 0);
     /* bounce of a cambered wheel: rho_dot = -vz / cos(gamma) */
     w.velocity[2] = -0.5;
     tire_contact_point_follower(r, &w, 0.3, &c);
