@@ -4,8 +4,9 @@
 Written from the seed's chapter "Using the UA-Tire Model" (../shared/seeds/adams-tire-reference.txt,
 "Force Evaluation in UA-Tire" and "Tire Forces and Moments in the SAE Coordinate System") and the
 reconstruction decisions documented in tire/uatire.c; it shares no code with tire/.  It works in the
-seed's own SAE axes (alpha, gamma, Fy, Mz of the opposite sign to ISO) and converts at the end,
-where the C code works in ISO throughout.
+seed's own SAE axes (alpha, Fy, Mz of the opposite sign to ISO; the inclination is the same
+number in both, positive with the top leaning to the right seen from behind) and converts at the
+end, where the C code works in ISO throughout.
 
 usage: uatire_reference.py FILE.tir < points
   each input line: fz kappa alpha gamma vx [rho]   (SI, radians, ISO inputs as `tire eval` takes
@@ -147,7 +148,7 @@ def main():
         vsx = -kappa * abs(vx)                 # the same in SAE and ISO
         vsy_iso = math.tan(alpha) * abs(vx)
         omega = (vx - vsx) / (tire.r1 - rho)
-        fx, fy, mz, my = tire.sae_forces(fz, rho, vx, vsx, -vsy_iso, -gamma, omega)
+        fx, fy, mz, my = tire.sae_forces(fz, rho, vx, vsx, -vsy_iso, gamma, omega)
         # SAE -> ISO: y and z reversed (Fy, Mz change sign; My: the seed's "-Cr Fz forward" is
         # the resisting moment, which ISO W writes as My < 0 for forward rolling too)
         print('%.17g %.17g %.17g %.17g' % (fx, -fy, -mz, my))

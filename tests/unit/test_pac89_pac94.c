@@ -144,11 +144,12 @@ static ref_out reference(int is94, double fz_n, double kappa, double alpha, doub
     curve x, y, z;
     double fz = fz_n / 1000.0, k = 100.0 * kappa;
     double k_lat = is94 ? K_LAT_94 : K_LAT_89, rr = is94 ? RR_94 : RR_89;
-    /* ISO -> model axes: '89 alpha = +alpha_iso, '94 alpha = -alpha_iso; gamma = -gamma_iso. */
+    /* ISO -> model axes: '89 alpha = +alpha_iso, '94 alpha = -alpha_iso; gamma = +gamma_iso
+     * (SAE and ISO both take the top leaning to the right, seen from behind, as positive). */
     if (is94)
-        ref94(fz, k, -alpha / DEG, -gamma / DEG, &x, &y, &z);
+        ref94(fz, k, -alpha / DEG, gamma / DEG, &x, &y, &z);
     else
-        ref89(fz, k, alpha / DEG, -gamma / DEG, &x, &y, &z);
+        ref89(fz, k, alpha / DEG, gamma / DEG, &x, &y, &z);
     double fx = x.F, fy = y.F;
     if (combined) {
         /* The seed's friction ellipse, literally (with the two readings named above). */
@@ -306,12 +307,12 @@ static void check_signs(int is94)
         t.ops->eval_steady(t.model, &in, &m);
         CHECK(p.fx > 0 && m.fx < 0);  /* traction forward, braking backward */
         CHECK(p.my <= 0);             /* rolling resistance against the forward spin */
-        /* camber thrust toward the side the top leans to (+gamma: top to +y) */
+        /* camber thrust toward the side the top leans to (+gamma: top to -y, ISO) */
         in = input(&t, fz, 0, 0, 3 * DEG, 1, INFINITY);
         t.ops->eval_steady(t.model, &in, &p);
         in = input(&t, fz, 0, 0, 0, 1, INFINITY);
         t.ops->eval_steady(t.model, &in, &o);
-        CHECK(p.fy > o.fy);
+        CHECK(p.fy < o.fy);
         /* Mx: the load at the patch displaced by Fy / k toward Fy */
         in = input(&t, fz, 0, 2 * DEG, 0, 1, INFINITY);
         t.ops->eval_steady(t.model, &in, &p);
@@ -474,7 +475,7 @@ static void check_bad_input(void)
  * computed there from Chrono's ChPac89Tire formulas with the same example coefficients (raw
  * modified-SAE outputs, printed to 3 decimals).  Its c9 differs from the seed's (-1.3329 vs
  * -1.33329), so only Fx and Fy are compared.  Modified SAE -> ISO: alpha = alpha89,
- * gamma = -gamma89, Fy = -Fy89. */
+ * gamma = +gamma89 (the same lean: top to the right), Fy = -Fy89. */
 static void check_published_pac89(void)
 {
     static const double rows[][6] = {
@@ -488,7 +489,7 @@ static void check_published_pac89(void)
     if (!t.ops) return;
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         const double *r = rows[i];
-        tire_input in = input(&t, 1000 * r[0], r[1] / 100, r[2] * DEG, -r[3] * DEG, 1, INFINITY);
+        tire_input in = input(&t, 1000 * r[0], r[1] / 100, r[2] * DEG, r[3] * DEG, 1, INFINITY);
         tire_output o;
         CHECK(t.ops->eval_steady(t.model, &in, &o) == 0);
         CHECK_NEAR(o.fx, r[4], 6e-4, 0);

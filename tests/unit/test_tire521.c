@@ -281,12 +281,13 @@ static void interpolation_method(void)
     tire_contact_spec spec;
     t.ops->contact_spec(t.model, &spec);
     CHECK(spec.method == TIRE_CONTACT_POINT_FOLLOWER);
-    /* every grid point: exactly the table value (SAE -> ISO: alpha, gamma, Fy, Mz change sign) */
+    /* every grid point: exactly the table value (SAE -> ISO: alpha, Fy, Mz change sign; the
+     * inclination does not, both take the top leaning to the right as positive) */
     int exact = 0, total = 0;
     for (int gi = 0; gi < r.ng; gi++)
         for (int ai = 0; ai < r.na; ai++)
             for (int f = 0; f < r.nf; f++) {
-                tire_input in = given(r.fz[f], 0.0, -r.alpha[ai], -r.gamma[gi], 1);
+                tire_input in = given(r.fz[f], 0.0, -r.alpha[ai], r.gamma[gi], 1);
                 tire_output o;
                 t.ops->eval_steady(t.model, &in, &o);
                 int idx = (gi * r.na + ai) * r.nf + f;
@@ -306,7 +307,7 @@ static void interpolation_method(void)
         for (int j = 0; j < 5; j++)
             for (int k = 0; k < 4; k++) {
                 double as = a_deg[i] * deg, gs = g_deg[j] * deg, fz = fz_lbf[k] * lbf;
-                tire_input in = given(fz, 0.0, -as, -gs, 1);
+                tire_input in = given(fz, 0.0, -as, gs, 1);
                 tire_output o;
                 t.ops->eval_steady(t.model, &in, &o);
                 double fy = -ref_eval(&r, r.fy, as, gs, fz), mz = -ref_eval(&r, r.mz, as, gs, fz);
@@ -318,7 +319,7 @@ static void interpolation_method(void)
     printf("  interpolation: 180 points between the grid, max rel dev %.2e vs the reference Akima\n", worst);
     /* clamped beyond the table: 25 deg slip = 15 deg, 3000 lbf = 1900 lbf; 100 lbf scales 200's */
     {
-        tire_input far = given(3000 * lbf, 0, -25 * deg, -12 * deg, 1), edge = given(1900 * lbf, 0, -15 * deg, -10 * deg, 1);
+        tire_input far = given(3000 * lbf, 0, -25 * deg, 12 * deg, 1), edge = given(1900 * lbf, 0, -15 * deg, 10 * deg, 1);
         tire_output of, oe;
         t.ops->eval_steady(t.model, &far, &of);
         t.ops->eval_steady(t.model, &edge, &oe);
