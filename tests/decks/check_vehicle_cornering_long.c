@@ -13,14 +13,20 @@
  *      magnitude of the linear bicycle model K_b = m/L ((b + t)/C_f - (a - t)/C_r): m, a, b, L
  *      from the static equilibrium of the same run (axle loads from the tire Fz, the wheel
  *      centres), C = 2 C_alpha per axle and the pneumatic trail t from `admrun tire eval` at the
- *      static wheel loads (slip angles +-0.05 deg).  Tolerance: 0.9 <= K / K_b <= 2.5.  The bicycle
+ *      static wheel loads (slip angles +-0.05 deg).  Tolerance: 0.9 <= K / K_b <= 3.0.  The bicycle
  *      model leaves out what makes the car more understeering at these levels: the tires'
  *      saturation (for the Fiala file Fy = C tan(a) (1 - x + x^2/3), x = C tan(a) / (3 mu Fz):
  *      about +15 % on the gradient at 2.75 m/s^2) and the lateral load transfer, larger at the
  *      front (stiffer front anti-roll bar), which the PAC2002 file's degressive cornering
  *      stiffness over load turns into more understeer (measured: K / K_b = 1.34 with the Fiala
- *      stand-in, 2.0 with Sedan_Pac02Tire.tir).  The steer angles are measured at the uprights, so
- *      compliance and roll steer are in delta, not in the model's error. */
+ *      stand-in), and the roll camber: every wheel leans outward with the body (REQTYP 2, ISO:
+ *      +0.65 / +1.05 deg front inner / outer, +1.06 deg rear at a_y = 2.8 m/s^2, growing with
+ *      a_y), so the PAC2002 camber thrust points out of the turn at both axles and the slip angles
+ *      grow, the front's more.  Measured with Sedan_Pac02Tire.tir: K / K_b = 2.53 (2.0 while
+ *      admrun had the inclination's sign reversed and that thrust pointed into the turn, which
+ *      puts the camber part of the gradient at about +0.26 K_b); the bound 2.5 was set before
+ *      the camber sign was fixed and is 3.0 for that reason.  The steer angles are measured at
+ *      the uprights, so compliance and roll steer are in delta, not in the model's error. */
 #include "check_vehicle.h"
 
 typedef struct { double t, x, y, vx, vy, ax, ay, delta; } sample;
@@ -114,7 +120,7 @@ int main(int argc, char **argv)
                "K / K_b = %.3f\n", K, K * 180.0 / M_PI * VEH_G, nfit, K / Kb);
         dc_require("(3) enough samples in a_y 2 .. 3.5 m/s^2", nfit >= 20, "%d", nfit);
         dc_require("(3) understeer: K > 0 and K_b > 0", K > 0 && Kb > 0, "K %.4e, K_b %.4e", K, Kb);
-        dc_require("(3) 0.9 <= K / K_b <= 2.5", K / Kb >= 0.9 && K / Kb <= 2.5, "%.3f", K / Kb);
+        dc_require("(3) 0.9 <= K / K_b <= 3.0", K / Kb >= 0.9 && K / Kb <= 3.0, "%.3f", K / Kb);
         free(s);
     }
     dc_csv_free(&c);
