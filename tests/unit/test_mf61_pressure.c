@@ -20,63 +20,15 @@
 #include <string.h>
 
 #include "tests/check.h"
+#include "tests/unit/tir_text_util.h"
 #include "tire/mf52_forces.h"
 #include "tire/tire_model.h"
 
 static const char *tir_rel = "tests/data/tires/mf61/synthetic_205_55R16_mf61.tir";
 
-static const char *source_dir(void)
-{
-    const char *s = getenv("ADMRUN_SOURCE_DIR");
-    return s && *s ? s : ".";
-}
-
-static char *read_text(const char *rel)
-{
-    char path[2048];
-    snprintf(path, sizeof path, "%s/%s", source_dir(), rel);
-    FILE *fp = fopen(path, "rb");
-    if (!fp) return NULL;
-    fseek(fp, 0, SEEK_END);
-    long n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = s ? fread(s, 1, (size_t)n, fp) : 0;
-    fclose(fp);
-    if (!s) return NULL;
-    s[got] = 0;
-    return s;
-}
-
-/* A copy of text with the line of KEY replaced by "KEY = value" (value NULL: line removed). */
-static char *set_key(const char *text, const char *key, const char *value)
-{
-    size_t n = strlen(text), k = strlen(key);
-    const char *line = text;
-    while (line && *line) {
-        if (strncmp(line, key, k) == 0 && (line[k] == ' ' || line[k] == '=')) break;
-        line = strchr(line, '\n');
-        if (line) line++;
-    }
-    if (!line || !*line) {
-        fprintf(stderr, "set_key: no line %s\n", key);
-        return NULL;
-    }
-    const char *end = strchr(line, '\n');
-    if (!end) end = text + n;
-    char *out = malloc(n + k + 64 + (value ? strlen(value) : 0));
-    size_t head = (size_t)(line - text);
-    memcpy(out, text, head);
-    size_t w = head;
-    if (value) w += (size_t)sprintf(out + w, "%s = %s", key, value);
-    else if (*end == '\n') end++;
-    strcpy(out + w, end);
-    return out;
-}
-
 static char *set_key_free(char *text, const char *key, const char *value)
 {
-    char *t = set_key(text, key, value);
+    char *t = tir_set_key(text, key, value);
     free(text);
     return t;
 }
@@ -329,7 +281,7 @@ static int compare_52(const mf52_params *p61, const mf52_params *p52, double pre
 static void test_reduces_to_mf52(const char *text)
 {
     mf52_params p61, p52, z61;
-    char *t52 = set_key(text, "FITTYP", "6");
+    char *t52 = tir_set_key(text, "FITTYP", "6");
     CHECK(t52 && load_quiet("as_mf52.tir", t52, &p52));
     CHECK(p52.mf6 == 0 && p52.format == MF52_FORMAT_USER_MF5);
     CHECK(load_quiet("mf61.tir", text, &p61));
@@ -344,7 +296,7 @@ static void test_reduces_to_mf52(const char *text)
     strcpy(tz, text);
     for (size_t i = 0; i < sizeof zero / sizeof zero[0] && tz; i++) tz = set_key_free(tz, zero[i], "0");
     if (tz) tz = set_key_free(tz, "QSY7", "1");
-    char *tz52 = tz ? set_key(tz, "FITTYP", "6") : NULL;
+    char *tz52 = tz ? tir_set_key(tz, "FITTYP", "6") : NULL;
     CHECK(tz && load_quiet("mf61_zero.tir", tz, &z61));
     CHECK(tz52 && load_quiet("mf52_zero.tir", tz52, &p52));
     CHECK(z61.dpi > 0.18);
@@ -395,7 +347,7 @@ static void test_interface(const mf52_params *p)
     diag_list d;
     diag_init(&d, NULL);
     char path[2048];
-    snprintf(path, sizeof path, "%s/%s", source_dir(), tir_rel);
+    snprintf(path, sizeof path, "%s/%s", tir_source_dir(), tir_rel);
     tire_instance t;
     CHECK(tire_instance_load_file(path, &d, &t) == 0);
     if (d.errors) diag_print_all(stderr, &d);
@@ -457,18 +409,18 @@ static void bad_case(const char *label, char *text, const char *want1, const cha
 
 static void test_bad_input(const char *text)
 {
-    bad_case("inflpres_zero.tir", set_key(text, "INFLPRES", "0"), "INFLPRES", "positive");
-    bad_case("inflpres_negative.tir", set_key(text, "INFLPRES", "-2.6e5"), "INFLPRES", "-2.6e5");
-    bad_case("nompres_zero.tir", set_key(text, "NOMPRES", "0"), "NOMPRES", "positive");
-    bad_case("no_nompres.tir", set_key(text, "NOMPRES", NULL), "INFLPRES", "NOMPRES");
-    bad_case("fittyp63.tir", set_key(text, "FITTYP", "63"), "FITTYP", "63");
-    bad_case("fittyp_word.tir", set_key(text, "FITTYP", "'MF61'"), "FITTYP", "integer");
-    bad_case("mf61_as_pac2002.tir", set_key(text, "PROPERTY_FILE_FORMAT", "'PAC2002'"), "FITTYP",
+    bad_case("inflpres_zero.tir", tir_set_key(text, "INFLPRES", "0"), "INFLPRES", "positive");
+    bad_case("inflpres_negative.tir", tir_set_key(text, "INFLPRES", "-2.6e5"), "INFLPRES", "-2.6e5");
+    bad_case("nompres_zero.tir", tir_set_key(text, "NOMPRES", "0"), "NOMPRES", "positive");
+    bad_case("no_nompres.tir", tir_set_key(text, "NOMPRES", NULL), "INFLPRES", "NOMPRES");
+    bad_case("fittyp63.tir", tir_set_key(text, "FITTYP", "63"), "FITTYP", "63");
+    bad_case("fittyp_word.tir", tir_set_key(text, "FITTYP", "'MF61'"), "FITTYP", "integer");
+    bad_case("mf61_as_pac2002.tir", tir_set_key(text, "PROPERTY_FILE_FORMAT", "'PAC2002'"), "FITTYP",
              "61");
-    bad_case("inflpres_word.tir", set_key(text, "INFLPRES", "high"), "INFLPRES", "high");
+    bad_case("inflpres_word.tir", tir_set_key(text, "INFLPRES", "high"), "INFLPRES", "high");
     /* PFZ1 that makes the stiffness at INFLPRES non-positive: an error of the vertical model */
     {
-        char *t = set_key(text, "PFZ1", "-6");
+        char *t = tir_set_key(text, "PFZ1", "-6");
         diag_list d;
         diag_init(&d, NULL);
         teim_file *f = teim_read_buffer("pfz1.tir", t, strlen(t), &d);
@@ -489,7 +441,7 @@ static void test_bad_input(const char *text)
     /* FITTYP 62: the same force equations, no warning (6.2's vertical model is read:
        tests/unit/test_mf62_vertical.c) */
     {
-        char *t = set_key(text, "FITTYP", "62");
+        char *t = tir_set_key(text, "FITTYP", "62");
         mf52_params p62, p61;
         diag_list d;
         diag_init(&d, NULL);
@@ -504,7 +456,7 @@ static void test_bad_input(const char *text)
     }
     /* warnings, not errors: no pressures at all (nominal), MF-Tyre's hundreds digit of USE_MODE */
     {
-        char *t = set_key_free(set_key_free(set_key(text, "INFLPRES", NULL), "NOMPRES", NULL), "USE_MODE", "114");
+        char *t = set_key_free(set_key_free(tir_set_key(text, "INFLPRES", NULL), "NOMPRES", NULL), "USE_MODE", "114");
         mf52_params p;
         diag_list d;
         diag_init(&d, NULL);
@@ -518,7 +470,7 @@ static void test_bad_input(const char *text)
 
 int main(void)
 {
-    char *text = read_text(tir_rel);
+    char *text = tir_read_text(tir_rel);
     CHECK(text != NULL);
     if (!text) return check_finish("mf61_pressure");
     mf52_params p;

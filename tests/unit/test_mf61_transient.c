@@ -26,6 +26,7 @@
 #include "parser/diag.h"
 #include "parser/teimorbit.h"
 #include "tests/check.h"
+#include "tests/unit/tir_text_util.h"
 #include "tire/mf52_params.h"
 #include "tire/mf52_transient.h"
 #include "tire/tire_model.h"
@@ -34,52 +35,6 @@ static const char *tir_rel = "tests/data/tires/mf61/synthetic_205_55R16_mf61_tra
 static const double deg = 3.14159265358979323846 / 180.0;
 /* the file's [OPERATING_CONDITIONS] */
 static const double inflpres = 260000.0, nompres = 220000.0;
-
-static const char *source_dir(void)
-{
-    const char *s = getenv("ADMRUN_SOURCE_DIR");
-    return s && *s ? s : ".";
-}
-
-static char *read_text(const char *rel)
-{
-    char path[2048];
-    snprintf(path, sizeof path, "%s/%s", source_dir(), rel);
-    FILE *fp = fopen(path, "rb");
-    if (!fp) return NULL;
-    fseek(fp, 0, SEEK_END);
-    long n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = s ? fread(s, 1, (size_t)n, fp) : 0;
-    fclose(fp);
-    if (!s) return NULL;
-    s[got] = 0;
-    return s;
-}
-
-/* A copy of text with the line starting with KEY replaced by "KEY = value" (NULL: removed). */
-static char *set_key(const char *text, const char *key, const char *value)
-{
-    size_t n = strlen(text), k = strlen(key);
-    const char *line = text;
-    while (line && *line) {
-        if (strncmp(line, key, k) == 0 && (line[k] == ' ' || line[k] == '=')) break;
-        line = strchr(line, '\n');
-        if (line) line++;
-    }
-    if (!line || !*line) return NULL;
-    const char *end = strchr(line, '\n');
-    if (!end) end = text + n;
-    char *out = malloc(n + k + 64 + (value ? strlen(value) : 0));
-    size_t head = (size_t)(line - text);
-    memcpy(out, text, head);
-    size_t w = head;
-    if (value) w += (size_t)sprintf(out + w, "%s = %s", key, value);
-    else if (*end == '\n') end++;
-    strcpy(out + w, end);
-    return out;
-}
 
 static const mf52_params *ref_p;
 static double C(const char *name)
@@ -227,13 +182,13 @@ static int load_count_errors(const char *name, const char *text, const char *wan
 
 static void test_bad_input(const char *text)
 {
-    char *t = set_key(text, "LATERAL_STIFFNESS", NULL);
+    char *t = tir_set_key(text, "LATERAL_STIFFNESS", NULL);
     CHECK(t != NULL);
     if (!t) return;
     CHECK(load_count_errors("nolat.tir", t, "[STRUCTURAL] LATERAL_STIFFNESS is missing"));
-    char *t11 = set_key(t, "USE_MODE", "11");
+    char *t11 = tir_set_key(t, "USE_MODE", "11");
     CHECK(t11 && load_count_errors("nolat11.tir", t11, NULL));
-    char *tneg = set_key(text, "LONGITUDINAL_STIFFNESS", "-5");
+    char *tneg = tir_set_key(text, "LONGITUDINAL_STIFFNESS", "-5");
     CHECK(tneg && load_count_errors("neg.tir", tneg, "LONGITUDINAL_STIFFNESS = -5"));
     free(t);
     free(t11);
@@ -245,7 +200,7 @@ static void test_bad_input(const char *text)
  * load from a penetration, loaded and rolling radius, string rates), and differs from 2.6 bar. */
 static void test_pressure_input(const char *text)
 {
-    char *t2 = set_key(text, "INFLPRES", "200000");
+    char *t2 = tir_set_key(text, "INFLPRES", "200000");
     CHECK(t2 != NULL);
     if (!t2) return;
     diag_list d;
@@ -291,11 +246,11 @@ static void test_pressure_input(const char *text)
 
 int main(void)
 {
-    char *text = read_text(tir_rel);
+    char *text = tir_read_text(tir_rel);
     CHECK(text != NULL);
     if (!text) return check_finish("mf61_transient");
     char path[2048];
-    snprintf(path, sizeof path, "%s/%s", source_dir(), tir_rel);
+    snprintf(path, sizeof path, "%s/%s", tir_source_dir(), tir_rel);
     diag_list d;
     diag_init(&d, NULL);
     mf52_params p;
