@@ -75,6 +75,18 @@ double mf52_overturning(const mf52_params *p, const mf52_point *pt, double Fy);
 double mf52_rolling_resistance(const mf52_params *p, const mf52_point *pt, const mf52_outputs *o,
                                double Fx, double Vcx);
 
+/* Pure slip (USE_MODE below 4): the forces are the pure ones and Mz is Mz0, with the pure
+ * trail t0 and residual torque mzr0.  MF 5.2, MF 6.1 and PAC MC all end their evaluation so. */
+static inline void mf52_pure_slip_outputs(mf52_outputs *o, double t0, double mzr0)
+{
+    o->Fx = o->Fx0;
+    o->Fy = o->Fy0;
+    o->Gxa = o->Gyk = 1.0;
+    o->t = t0;
+    o->Mzr = mzr0;
+    o->Mz = o->Mz0;
+}
+
 /* PAC MC (p->pacmc): every force and moment at the point, before the masks, load scaling and
  * mirroring of mf52_steady.  See tire/pacmc_forces.c. */
 void pacmc_forces(const mf52_params *p, const mf52_point *pt, double Vcx, int mode,

@@ -323,12 +323,7 @@ void mf61_forces(const mf52_params *p, const mf52_point *pt, double Vcx, int mod
         mf61_combined_weighting(p, pt, o);
         aligning_combined(p, pt, o, flat.Fy0, cos_alpha);
     } else {
-        o->Fx = o->Fx0;
-        o->Fy = o->Fy0;
-        o->Gxa = o->Gyk = 1.0;
-        o->t = t0;
-        o->Mzr = mzr0;
-        o->Mz = o->Mz0;
+        mf52_pure_slip_outputs(o, t0, mzr0);
     }
     o->Mx = overturning(p, pt, o->Fy);
     o->My = rolling_resistance(p, pt, o->Fx, Vcx);

@@ -158,12 +158,7 @@ void pacmc_forces(const mf52_params *p, const mf52_point *pt, double Vcx, int mo
         else mf52_combined_ellipse(pt, o);
         mf52_aligning_combined(p, pt, o, flat.Fy0, cos_alpha);
     } else {
-        o->Fx = o->Fx0;
-        o->Fy = o->Fy0;
-        o->Gxa = o->Gyk = 1.0;
-        o->t = t0;
-        o->Mzr = mzr0;
-        o->Mz = o->Mz0;
+        mf52_pure_slip_outputs(o, t0, mzr0);
     }
     o->Mx = mf52_overturning(p, pt, o->Fy);                                         /* eq. 90 */
     o->My = mf52_rolling_resistance(p, pt, o, o->Fx, Vcx);                          /* eq. 91 */
